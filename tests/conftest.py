@@ -24,6 +24,12 @@ def shared_data() -> Path:
 
 
 @pytest.fixture(scope="session")
+def data_dir() -> Path:
+    """Path to ``tests/data``: the sample files the tests read, carried by the repository (see SOURCES.md)."""
+    return REPO_ROOT / "tests" / "data"
+
+
+@pytest.fixture(scope="session")
 def repo_root() -> Path:
     """The repository root."""
     return REPO_ROOT
