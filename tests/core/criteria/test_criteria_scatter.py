@@ -99,10 +99,10 @@ def test_partial_bin_counting():
     np.testing.assert_allclose(sd.probability_below([np.inf, 0.0]), [0.5, 0.0])
 
 
-def test_from_ndbc_benchmark_records(shared_data):
+def test_from_ndbc_benchmark_records(data_dir):
     """Dataset A of the EC benchmark (NDBC, 1996-2005): 82 805 hourly sea states, Hs max 7.10 m
     (records/ec-benchmark/README.md); all are counted once."""
-    path = shared_data / "waves" / "records" / "ec-benchmark" / "A.txt"
+    path = data_dir / "waves" / "records" / "ec-benchmark" / "A.txt"
     sd = ScatterDiagram.from_records_file(path, bins=(0.5, 1.0), name="ndbc-a")
     assert sd.total == pytest.approx(1.0)
     assert sd.source.startswith("82805 records")
@@ -110,9 +110,9 @@ def test_from_ndbc_benchmark_records(shared_data):
     assert sd.period_kind == "tz" and sd.name == "ndbc-a"
 
 
-def test_from_coastdat_records_and_explicit_bins(shared_data):
+def test_from_coastdat_records_and_explicit_bins(data_dir):
     """coastDat-2 North Sea 2014: 8 760 hourly rows, Hs max 8.36 m, Tz max 10.17 s (virocon README)."""
-    path = shared_data / "waves" / "records" / "virocon" / "coastDat2_oneyear.csv"
+    path = data_dir / "waves" / "records" / "virocon" / "coastDat2_oneyear.csv"
     sd = ScatterDiagram.from_records_file(path, bins=(np.arange(0.0, 10.0), np.arange(0.0, 12.0)))
     counts = sd.probability * 8760
     np.testing.assert_allclose(counts, np.round(counts), atol=1e-9)

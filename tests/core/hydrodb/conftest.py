@@ -107,6 +107,6 @@ def capytaine_reader():
 
 
 @pytest.fixture(scope="session")
-def box_barge_db(shared_data) -> sk.HydroDB:
+def box_barge_db(data_dir) -> sk.HydroDB:
     """The Capytaine box barge of shared/data (headings 0–180° step 45°, 10 finite ω)."""
-    return capytaine_to_hydrodb(read_capytaine_netcdf(shared_data / "hydro/generated/box_barge/box_barge.nc"))
+    return capytaine_to_hydrodb(read_capytaine_netcdf(data_dir / "hydro/generated/box_barge/box_barge.nc"))

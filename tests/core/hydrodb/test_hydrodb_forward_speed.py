@@ -184,7 +184,7 @@ def test_bad_requests_raise_clear_errors(analytic_db):
     assert at_rest.with_forward_speed([1.0], method="encounter") is not None
 
 
-def test_signs_agree_with_capytaine_forward_speed_solution(shared_data, capytaine_converter,
+def test_signs_agree_with_capytaine_forward_speed_solution(data_dir, capytaine_converter,
                                                            capytaine_reader):
     """Independent sign check: Capytaine 3.0.0's own 3-D forward-speed solution of the box barge
     (shared/data box_barge_speed.nc, U = 2 m/s, Fn = 0.14) against STF applied to its U = 0 slice.
@@ -194,7 +194,7 @@ def test_signs_agree_with_capytaine_forward_speed_solution(shared_data, capytain
     35 %, A35 − A53 (STF: −2U B33⁰/ωe²) within a factor 2.2 (measured ratios Capytaine/STF 0.81–1.01
     and 0.50–0.86; STF evaluated at Capytaine's ωe by interpolating the 4-frequency zero-speed data).
     """
-    raw = capytaine_reader(shared_data / "hydro/generated/box_barge/box_barge_speed.nc")
+    raw = capytaine_reader(data_dir / "hydro/generated/box_barge/box_barge_speed.nc")
     still = raw.sel(forward_speed=0.0)
     for name in ("added_mass", "radiation_damping"):  # at U = 0 they do not depend on the heading
         still[name] = still[name].isel(wave_direction=0, drop=True)

@@ -9,8 +9,8 @@ import seakeep_core as sk
 
 
 @pytest.fixture(scope="module")
-def barge(shared_data):
-    folder = shared_data / "hydro" / "generated" / "box_barge"
+def barge(data_dir):
+    folder = data_dir / "hydro" / "generated" / "box_barge"
     return sk.open_hydrodb(folder / "box_barge.nc"), np.load(folder / "box_barge_reference.npz")
 
 

@@ -30,8 +30,8 @@ def _bins(freq):
 
 
 @pytest.fixture(scope="module")
-def samples(shared_data):
-    return shared_data / SAMPLES
+def samples(data_dir):
+    return data_dir / SAMPLES
 
 
 def test_ww3_netcdf(samples):

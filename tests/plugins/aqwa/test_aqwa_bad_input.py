@@ -16,8 +16,8 @@ from seakeep_core import HydroDBError, SeakeepError
 
 
 @pytest.fixture(scope="module")
-def sphere_lines(shared_data):
-    return (shared_data / "hydro" / "real" / "wecsim" / "aqwa" / "sphere" / "sphere.AH1").read_text().splitlines()
+def sphere_lines(data_dir):
+    return (data_dir / "hydro" / "real" / "wecsim" / "aqwa" / "sphere" / "sphere.AH1").read_text().splitlines()
 
 
 def line_of(lines, keyword, offset=0):

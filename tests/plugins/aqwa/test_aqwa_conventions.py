@@ -15,8 +15,8 @@ from seakeep_core import HydroDBError
 
 
 @pytest.fixture(scope="module")
-def aqwa_dir(shared_data):
-    return shared_data / "hydro" / "real" / "wecsim" / "aqwa"
+def aqwa_dir(data_dir):
+    return data_dir / "hydro" / "real" / "wecsim" / "aqwa"
 
 
 @pytest.fixture(scope="module", params=["sphere", "cylinder"])

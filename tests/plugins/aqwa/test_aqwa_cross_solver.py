@@ -68,9 +68,9 @@ def read_wamit(stem):
 
 
 @pytest.fixture(scope="module", params=sorted(CASES))
-def pair(request, shared_data):
+def pair(request, data_dir):
     case = CASES[request.param]
-    root = shared_data / "hydro" / "real" / "wecsim"
+    root = data_dir / "hydro" / "real" / "wecsim"
     db = seakeep_aqwa.AqwaEngine().open(root / case["aqwa"])
     omega, abar, bbar, xbar, cbar = read_wamit(root / case["wamit"])
     rho, g = db.rho, db.g
@@ -116,14 +116,14 @@ def test_hydrostatics_agree(pair):
         assert aqwa["C"][k, k] == pytest.approx(wamit["C"][k, k], rel=5e-3)
 
 
-def test_high_frequency_limit_agrees(pair, shared_data):
+def test_high_frequency_limit_agrees(pair, data_dir):
     """AQWA's A at 100 rad/s (ADDEDMASS_HF → added_mass_inf) vs WAMIT's PER = 0 rows (ω = ∞): within 2.5 %
     (measured: sphere A11 0.7 %, A33 0.8 %, A55 1.7 %; cylinder 1.7 %, 0.5 %, 0.3 %).
 
     (ADDEDMASS_LF, at 0.001 rad/s, is deliberately not imported as A(0): in this 50 m depth its heave
     term is 3.34e5 kg against WAMIT's ω = 0 limit of 2.07e5 kg.)"""
     name, case, _, _, db = pair
-    rows = [line.split() for line in (shared_data / "hydro" / "real" / "wecsim" /
+    rows = [line.split() for line in (data_dir / "hydro" / "real" / "wecsim" /
                                       case["wamit"]).with_suffix(".1").read_text().splitlines()[1:]]
     assert "added_mass_zero" not in db.dataset
     for i, j in ((1, 1), (3, 3), (5, 5)):
@@ -132,11 +132,11 @@ def test_high_frequency_limit_agrees(pair, shared_data):
         assert ours == pytest.approx(value * db.rho, rel=0.025), (name, i, j)
 
 
-def test_through_the_wamit_engine(pair, shared_data):
+def test_through_the_wamit_engine(pair, data_dir):
     """The same comparison through the ``wamit`` engine when it is installed (same tolerances)."""
     wamit_plugin = pytest.importorskip("seakeep_wamit")
     _, case, aqwa, _, db = pair
-    root = shared_data / "hydro" / "real" / "wecsim"
+    root = data_dir / "hydro" / "real" / "wecsim"
     with warnings.catch_warnings():  # its .out says g = 9.81; AQWA's 9.807 is used for both on purpose
         warnings.simplefilter("ignore", SeakeepWarning)
         other = wamit_plugin.WamitEngine().open((root / case["wamit"]).with_suffix(".1"), rho=db.rho, g=db.g)

@@ -22,13 +22,13 @@ from seakeep_core import HydroDBError, SeakeepError
 
 
 @pytest.fixture(scope="module")
-def nc_bytes(shared_data) -> bytes:
-    return (shared_data / "hydro/generated/box_barge/box_barge.nc").read_bytes()
+def nc_bytes(data_dir) -> bytes:
+    return (data_dir / "hydro/generated/box_barge/box_barge.nc").read_bytes()
 
 
 @pytest.fixture(scope="module")
-def raw(shared_data):
-    with xr.open_dataset(shared_data / "hydro/generated/box_barge/box_barge.nc") as ds:
+def raw(data_dir):
+    with xr.open_dataset(data_dir / "hydro/generated/box_barge/box_barge.nc") as ds:
         return ds.load()
 
 

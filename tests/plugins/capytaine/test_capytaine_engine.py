@@ -26,8 +26,8 @@ EXACT = {"rtol": 1e-12, "atol": 0.0}
 
 
 @pytest.fixture(scope="module")
-def nc_path(shared_data):
-    return shared_data / "hydro/generated/box_barge/box_barge.nc"
+def nc_path(data_dir):
+    return data_dir / "hydro/generated/box_barge/box_barge.nc"
 
 
 @pytest.fixture(scope="module")
@@ -43,8 +43,8 @@ def barge(nc_path):
 
 
 @pytest.fixture(scope="module")
-def box_ref(shared_data):
-    with np.load(shared_data / "hydro/generated/box_barge/box_barge_reference.npz") as z:
+def box_ref(data_dir):
+    with np.load(data_dir / "hydro/generated/box_barge/box_barge_reference.npz") as z:
         return {k: z[k] for k in z.files}
 
 
@@ -151,9 +151,9 @@ def test_multibody_selection(raw, barge):
     assert b.attrs["source_body"] == "b"
 
 
-def test_real_capytaine_sphere_failed_frequencies(shared_data):
+def test_real_capytaine_sphere_failed_frequencies(data_dir):
     """WEC-Sim's Capytaine 2.3.1 sphere has NaN results at ω = 0.02–0.06 rad/s and no rotation_center."""
-    path = shared_data / "hydro/real/wecsim/capytaine/sphere/sphere_hydrodynamics.nc"
+    path = data_dir / "hydro/real/wecsim/capytaine/sphere/sphere_hydrodynamics.nc"
     with pytest.raises(HydroDBError, match=r"NaN excitation or radiation at omega = 0\.02, 0\.04, 0\.06 rad/s"):
         open_hydrodb(path)
     with pytest.warns(SeakeepWarning) as record:

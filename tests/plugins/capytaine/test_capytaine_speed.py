@@ -21,16 +21,16 @@ EXACT = {"rtol": 1e-12, "atol": 0.0}
 
 
 @pytest.fixture(scope="module")
-def raw(shared_data):
-    with xr.open_dataset(shared_data / "hydro/generated/box_barge/box_barge_speed.nc") as ds:
+def raw(data_dir):
+    with xr.open_dataset(data_dir / "hydro/generated/box_barge/box_barge_speed.nc") as ds:
         return ds.load()
 
 
 @pytest.fixture(scope="module")
-def db(shared_data):
+def db(data_dir):
     # its zero-speed damping has the box barge's coarse-mesh sway–roll asymmetry (11 % at 1.4 rad/s), beyond
     # HydroDB.validate()'s 5 %: opened without validate()
-    return open_hydrodb(shared_data / "hydro/generated/box_barge/box_barge_speed.nc", validate=False).dataset
+    return open_hydrodb(data_dir / "hydro/generated/box_barge/box_barge_speed.nc", validate=False).dataset
 
 
 def heave(da, **sel):

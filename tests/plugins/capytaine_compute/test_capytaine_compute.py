@@ -110,9 +110,9 @@ def reference_comparison(db, ref, frequencies):
         assert error.max() < 1e-3, f"excitation at {w} rad/s: relative error {error.max():.2g}"
 
 
-def test_matches_box_barge_reference(box, shared_data):
+def test_matches_box_barge_reference(box, data_dir):
     _, db, _ = box
-    ref = np.load(shared_data / "hydro" / "generated" / "box_barge" / "box_barge_reference.npz")
+    ref = np.load(data_dir / "hydro" / "generated" / "box_barge" / "box_barge_reference.npz")
     reference_comparison(db, ref, (0.3, 0.7))
     for name, k in (("added_mass_zero", 0), ("added_mass_inf", -1)):
         assert np.isinf(ref["omega"][-1]) and ref["omega"][0] == 0
@@ -120,14 +120,14 @@ def test_matches_box_barge_reference(box, shared_data):
         np.testing.assert_allclose(db.dataset[name].values[0], theirs, atol=1e-3 * np.abs(np.diag(theirs)).max())
 
 
-def test_coarse_mesh_asymmetry_is_reported_not_fixed(tmp_path, shared_data):
+def test_coarse_mesh_asymmetry_is_reported_not_fixed(tmp_path, data_dir):
     # At 1.5 rad/s Capytaine's B24 and B42 on this 1 m mesh differ by 13 % (the reference has the same:
     # -1.23e5 vs -1.07e5), beyond HydroDB.validate's tolerance; 0.5 m panels bring it to 5 %.
     path = tmp_path / "coarse.toml"
     path.write_text(BOX.replace("FREQ", "omega = [1.5]\nzero = false\ninfinite = false\n[headings]\n"
                                         "step_deg = 45").replace("MESH", "lid = false"))
     db = compute_hydrodb(load_hull_file(path))
-    ref = np.load(shared_data / "hydro" / "generated" / "box_barge" / "box_barge_reference.npz")
+    ref = np.load(data_dir / "hydro" / "generated" / "box_barge" / "box_barge_reference.npz")
     reference_comparison(db, ref, (1.5,))
     with pytest.warns(SeakeepWarning, match=r"radiation_damping is not symmetric.*written as computed.*panel_size"):
         written = compute_hull_file(path)

@@ -118,8 +118,8 @@ def trapezoid_hydrostatics(stations, draft):
     return np.trapezoid(areas, xs), np.trapezoid(breadths, xs)
 
 
-def test_s175_offsets_mesh_matches_offsets_and_quoted_cb(tmp_path, shared_data):
-    csv = shared_data / "hulls" / "s175_offsets_seaway.csv"
+def test_s175_offsets_mesh_matches_offsets_and_quoted_cb(tmp_path, data_dir):
+    csv = data_dir / "hulls" / "s175_offsets_seaway.csv"
     spec = hull_file(tmp_path, f'kind = "offsets"\nfile = "{csv}"\ndraft = {S175_DRAFT}\nlpp = {S175_LPP}',
                      "panel_size = 3.0\nn_girth = 24\nlid = false")
     mesh = build_hull_mesh(spec)
@@ -138,8 +138,8 @@ def test_s175_offsets_mesh_matches_offsets_and_quoted_cb(tmp_path, shared_data):
     assert lcb[2] == pytest.approx(5.21, abs=0.03)
 
 
-def test_scaled_offsets_scale_the_volume_by_the_cube(tmp_path, shared_data):
-    csv = shared_data / "hulls" / "s175_offsets_seaway.csv"
+def test_scaled_offsets_scale_the_volume_by_the_cube(tmp_path, data_dir):
+    csv = data_dir / "hulls" / "s175_offsets_seaway.csv"
     scale = 120 / 175
     full = hull_file(tmp_path, f'kind = "offsets"\nfile = "{csv}"\ndraft = 9.5',
                      "panel_size = 5.0\nn_girth = 10\nlid = false")

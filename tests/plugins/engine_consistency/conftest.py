@@ -42,7 +42,7 @@ _cache: dict[tuple[str, str], HydroDB] = {}
 
 
 @pytest.fixture(scope="session")
-def load(shared_data):
+def load(data_dir):
     """``load(body, solver) -> HydroDB``, each file parsed once per session; skips unregistered engines."""
 
     def _load(body: str, solver: str) -> HydroDB:
@@ -55,7 +55,7 @@ def load(shared_data):
                 pytest.skip(f"hydro DB engine {engine!r} is not installed")
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
-                _cache[key] = open_hydrodb(shared_data / path, engine=engine, **options)
+                _cache[key] = open_hydrodb(data_dir / path, engine=engine, **options)
         return _cache[key]
 
     return _load

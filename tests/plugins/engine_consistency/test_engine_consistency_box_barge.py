@@ -18,8 +18,8 @@ SOLVERS = ("capytaine", "wamit", "nemoh")
 
 
 @pytest.fixture(scope="module")
-def ref(shared_data):
-    with np.load(shared_data / "hydro/generated/box_barge/box_barge_reference.npz") as z:
+def ref(data_dir):
+    with np.load(data_dir / "hydro/generated/box_barge/box_barge_reference.npz") as z:
         return {k: z[k] for k in z.files}
 
 

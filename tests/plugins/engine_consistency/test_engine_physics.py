@@ -130,12 +130,12 @@ def test_sphere_infinite_frequency_added_mass_is_half(load):
 
 
 @pytest.mark.parametrize("solver", BOX)
-def test_box_motions_reproduce_capytaine_raos(load, solver, shared_data):
+def test_box_motions_reproduce_capytaine_raos(load, solver, data_dir):
     """End to end: seakeep's equations of motion on each engine's box-barge database give Capytaine's own
     RAOs (``capytaine.post_pro.rao``, stored conjugated in the npz) within 1e-3 of each DOF's peak. The
     mass is the npz inertia matrix (CoG = reference point = origin, so GM = C44/(ρg∇)); any slip in
     conjugation, transposition or heading would show here."""
-    with np.load(shared_data / "hydro/generated/box_barge/box_barge_reference.npz") as z:
+    with np.load(data_dir / "hydro/generated/box_barge/box_barge_reference.npz") as z:
         inertia, rao_ref, headings = z["inertia_matrix"], np.conj(z["rao"]), z["wave_direction_rad"]
     db = load("box_barge", solver)
     c = db.dataset.hydrostatic_stiffness.values

@@ -10,11 +10,11 @@ import seakeep_core
 
 
 @pytest.fixture(scope="session")
-def s175_sections(shared_data):
+def s175_sections(data_dir):
     """Sections of the S-175 at its design draft 9.5 m, from the shared offsets."""
     from seakeep_ikeda import Sections
 
-    return Sections.from_offsets_csv(shared_data / "hulls" / "s175_offsets_seaway.csv", draft=9.5)
+    return Sections.from_offsets_csv(data_dir / "hulls" / "s175_offsets_seaway.csv", draft=9.5)
 
 
 @pytest.fixture(scope="session")

@@ -20,15 +20,15 @@ N_SMALL = 20
 
 
 @pytest.fixture(scope="session")
-def box_ref(shared_data) -> dict:
+def box_ref(data_dir) -> dict:
     """``box_barge_reference.npz`` (Capytaine 3.0.0, e^{−iωt}, SI)."""
-    with np.load(shared_data / "hydro/generated/box_barge/box_barge_reference.npz") as z:
+    with np.load(data_dir / "hydro/generated/box_barge/box_barge_reference.npz") as z:
         return {k: z[k] for k in z.files}
 
 
 @pytest.fixture(scope="session")
-def sphere_dir(shared_data) -> Path:
-    return shared_data / "hydro/real/wecsim/nemoh_v3.0.2/sphere"
+def sphere_dir(data_dir) -> Path:
+    return data_dir / "hydro/real/wecsim/nemoh_v3.0.2/sphere"
 
 
 def _cut(path: Path, n: int) -> None:

@@ -107,8 +107,8 @@ def test_bad_hydrostatics_dat(small_sphere):
         NemohEngine().open(small_sphere)
 
 
-def test_lenient_unknown_dof_name(tmp_path, shared_data):
-    root = Path(shutil.copytree(shared_data / "hydro/generated/box_barge/nemoh_like", tmp_path / "x"))
+def test_lenient_unknown_dof_name(tmp_path, data_dir):
+    root = Path(shutil.copytree(data_dir / "hydro/generated/box_barge/nemoh_like", tmp_path / "x"))
     path = root / "RadiationCoefficients.tec"
     path.write_text(path.read_text().replace("Surge\n", "Surg\n"))
     with pytest.raises(HydroDBError, match=r"the radiating DOFs are \['surg', 'sway', .*expected the six"):
@@ -156,8 +156,8 @@ def damage(text: str, edits) -> str:
 
 
 @pytest.fixture(scope="module")
-def lenient_template(shared_data) -> Path:
-    return shared_data / "hydro/generated/box_barge/nemoh_like"
+def lenient_template(data_dir) -> Path:
+    return data_dir / "hydro/generated/box_barge/nemoh_like"
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])

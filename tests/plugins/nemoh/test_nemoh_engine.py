@@ -29,13 +29,13 @@ def close(actual, expected, rtol=1e-5):
 
 
 @pytest.fixture(scope="module")
-def barge(shared_data):
-    return open_hydrodb(shared_data / "hydro/generated/box_barge/nemoh_like", **SI, validate=False).dataset
+def barge(data_dir):
+    return open_hydrodb(data_dir / "hydro/generated/box_barge/nemoh_like", **SI, validate=False).dataset
 
 
 @pytest.fixture(scope="module")
-def sphere(shared_data):
-    return open_hydrodb(shared_data / "hydro/real/wecsim/nemoh_v3.0.2/sphere").dataset
+def sphere(data_dir):
+    return open_hydrodb(data_dir / "hydro/real/wecsim/nemoh_v3.0.2/sphere").dataset
 
 
 def test_lenient_box_barge_matches_reference(barge, box_ref):
@@ -50,14 +50,14 @@ def test_lenient_box_barge_matches_reference(barge, box_ref):
     np.testing.assert_allclose(barge.attrs["center_of_buoyancy"], [0, 0, -1])
 
 
-def test_strict_mode_refuses_the_imitation(shared_data):
+def test_strict_mode_refuses_the_imitation(data_dir):
     with pytest.raises(HydroDBError, match="pass lenient=True"):
-        NemohEngine().open(shared_data / "hydro/generated/box_barge/nemoh_like", lenient=False, **SI)
+        NemohEngine().open(data_dir / "hydro/generated/box_barge/nemoh_like", lenient=False, **SI)
 
 
-def test_lenient_export_without_constants_warns(shared_data):
+def test_lenient_export_without_constants_warns(data_dir):
     with pytest.warns(SeakeepWarning) as record:
-        ds = NemohEngine().open(shared_data / "hydro/generated/box_barge/nemoh_like").dataset
+        ds = NemohEngine().open(data_dir / "hydro/generated/box_barge/nemoh_like").dataset
     text = " ".join(str(w.message) for w in record)
     assert "assuming 1025" in text and "reference point is not in the files" in text
     assert ds.attrs["water_depth"] == np.inf
@@ -97,10 +97,10 @@ def test_open_folder_cal_or_result_file(sphere_dir, sphere, member):
     np.testing.assert_array_equal(ds.excitation.values, sphere.excitation.values)
 
 
-def test_real_cylinder_lowercase_folders_and_depth(shared_data):
+def test_real_cylinder_lowercase_folders_and_depth(data_dir):
     """The cylinder case uses ``mesh/`` and ``results/``, depth 3 m and no Mechanics/ (C44 < 0 with ZG = 0,
     formats.md §5.4: imported as written)."""
-    ds = NemohEngine().open(shared_data / "hydro/real/wecsim/nemoh_v3.0.2/cylinder").dataset
+    ds = NemohEngine().open(data_dir / "hydro/real/wecsim/nemoh_v3.0.2/cylinder").dataset
     assert ds.attrs["water_depth"] == 3.0 and ds.attrs["source_stiffness_file"] == "KH.dat"
     np.testing.assert_allclose(ds.hydrostatic_stiffness.values[3, 3], -0.6326667e3)
     assert ds.sizes["omega"] == 525
@@ -153,9 +153,9 @@ def test_two_bodies(tmp_path, box_ref, nemoh_writer, strict):
     close(ds.hydrostatic_stiffness, 2 * box_ref["hydrostatic_stiffness"])
 
 
-def test_guess_can_open(shared_data, sphere_dir, tmp_path):
+def test_guess_can_open(data_dir, sphere_dir, tmp_path):
     eng = NemohEngine()
-    lenient = shared_data / "hydro/generated/box_barge/nemoh_like"
+    lenient = data_dir / "hydro/generated/box_barge/nemoh_like"
     for yes in (sphere_dir, sphere_dir / "Nemoh.cal", sphere_dir / "Results/RadiationCoefficients.tec", lenient):
         assert eng.guess_can_open(yes)
     with warnings.catch_warnings():

@@ -50,11 +50,11 @@ def registry():
     return sk.Registry(autoload=False, plugins=[netcdf_plugin])
 
 
-def test_engine_recognises_seakeep_files_only(seakeep_file, shared_data, tmp_path):
+def test_engine_recognises_seakeep_files_only(seakeep_file, data_dir, tmp_path):
     engine = NetCDFEngine()
     assert engine.guess_can_open(seakeep_file)
     for name in CAPYTAINE_FILES:  # Capytaine netCDF belongs to the capytaine engine
-        assert not engine.guess_can_open(shared_data / name), name
+        assert not engine.guess_can_open(data_dir / name), name
     other_suffix = tmp_path / "barge.cdf"
     shutil.copy(seakeep_file, other_suffix)
     assert not engine.guess_can_open(other_suffix)
@@ -71,8 +71,8 @@ def test_only_the_header_is_read(seakeep_file, tmp_path):
     assert NetCDFEngine().guess_can_open(head)
 
 
-def test_header_parser_agrees_with_scipy(seakeep_file, shared_data):
-    for path in (seakeep_file, *(shared_data / n for n in CAPYTAINE_FILES)):
+def test_header_parser_agrees_with_scipy(seakeep_file, data_dir):
+    for path in (seakeep_file, *(data_dir / n for n in CAPYTAINE_FILES)):
         with netcdf_file(path, "r", mmap=False) as f:
             expected = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f._attributes.items()}
         got = global_attributes(path)
@@ -132,8 +132,8 @@ def test_bad_files_raise_errors_naming_the_file(seakeep_file, tmp_path, registry
     assert str(bad) in str(info.value)
 
 
-def test_foreign_files_with_explicit_engine(shared_data, tmp_path, registry):
-    capytaine = shared_data / CAPYTAINE_FILES[0]
+def test_foreign_files_with_explicit_engine(data_dir, tmp_path, registry):
+    capytaine = data_dir / CAPYTAINE_FILES[0]
     with pytest.raises(sk.HydroDBError, match=r"box_barge\.nc: not a seakeep netCDF file.*engine='capytaine'"):
         sk.open_hydrodb(capytaine, engine="netcdf", registry=registry)
     junk = tmp_path / "junk.nc"

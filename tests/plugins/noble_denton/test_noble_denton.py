@@ -29,8 +29,8 @@ G = 9.80665
 
 
 @pytest.fixture(scope="module")
-def table(shared_data):
-    path = shared_data.parent / "reference" / "data" / "noble_denton_0030nd_default_motion_criteria.csv"
+def table(data_dir):
+    path = data_dir / "reference" / "noble_denton_0030nd_default_motion_criteria.csv"
     with path.open(encoding="utf-8") as fh:
         return list(csv.DictReader(line for line in fh if not line.startswith("#")))
 

@@ -77,15 +77,15 @@ def gfile_writer():
 
 
 @pytest.fixture(scope="session")
-def slowdrift(shared_data) -> Path:
+def slowdrift(data_dir) -> Path:
     """The real Wadam 9.0-04 G-file from freesif's test data (formats.md §2.5)."""
-    return shared_data / "hydro" / "real" / "freesif" / "slowdrift_G1.SIF"
+    return data_dir / "hydro" / "real" / "freesif" / "slowdrift_G1.SIF"
 
 
 @pytest.fixture(scope="session")
-def box_barge(shared_data) -> dict:
+def box_barge(data_dir) -> dict:
     """Capytaine box-barge reference arrays converted to seakeep's e^{+iωt} convention (finite ω only)."""
-    ref = np.load(shared_data / "hydro" / "generated" / "box_barge" / "box_barge_reference.npz")
+    ref = np.load(data_dir / "hydro" / "generated" / "box_barge" / "box_barge_reference.npz")
     finite = np.isfinite(ref["omega"]) & (ref["omega"] > 0)
     rao_index = np.searchsorted(ref["rao_omega"], ref["omega"][finite])
     return {"omega": ref["omega"][finite], "heading": ref["wave_direction_rad"],

@@ -36,8 +36,8 @@ def read_reference(path):
 
 
 @pytest.fixture(scope="module")
-def reference(shared_data):
-    return shared_data.parent / "reference" / "data"
+def reference(data_dir):
+    return data_dir / "reference"
 
 
 def pack(name):

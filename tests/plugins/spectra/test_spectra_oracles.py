@@ -19,70 +19,70 @@ import seakeep_core
 ORACLE_CSV = "../reference/data/spectrum_test_oracles_from_public_code.csv"
 
 
-def _oracles(shared_data):
-    with open(shared_data / ORACLE_CSV) as f:
+def _oracles(data_dir):
+    with open(data_dir / ORACLE_CSV) as f:
         rows = [r for r in csv.reader(line for line in f if not line.startswith("#"))]
     return [dict(zip(rows[0], r, strict=True)) for r in rows[1:]]
 
 
-def _wafo(shared_data, model_prefix):
-    return [(float(r["w_rad_s"]), float(r["S_or_value"])) for r in _oracles(shared_data)
+def _wafo(data_dir, model_prefix):
+    return [(float(r["w_rad_s"]), float(r["S_or_value"])) for r in _oracles(data_dir)
             if r["source"] == "WAFO" and r["model"].startswith(model_prefix) and r["w_rad_s"]]
 
 
-def test_bretschneider_matches_wafo(shared_data):
+def test_bretschneider_matches_wafo(data_dir):
     """WAFO Bretschneider(Hm0=6.5, Tp=10) at ω = 0…3 rad/s, printed to 8 decimals: rtol 1e-7 or 5e-9 absolute."""
     s = Bretschneider(hs=6.5, tp=10.0)
-    for w, expected in _wafo(shared_data, "Bretschneider"):
+    for w, expected in _wafo(data_dir, "Bretschneider"):
         assert s.density(w) == pytest.approx(expected, rel=1e-7, abs=5e-9)
 
 
-def test_jonswap_gamma_one_is_wafo_bretschneider(shared_data):
+def test_jonswap_gamma_one_is_wafo_bretschneider(data_dir):
     """WAFO Jonswap(Hm0=7, Tp=11, γ=1) (= Bretschneider): rtol 1e-7; our A_γ(1) = 1."""
     s = Jonswap(hs=7.0, tp=11.0, gamma=1.0)
-    for w, expected in _wafo(shared_data, "Jonswap gamma=1"):
+    for w, expected in _wafo(data_dir, "Jonswap gamma=1"):
         assert s.density(w) == pytest.approx(expected, rel=1e-7, abs=5e-9)
 
 
-def test_torsethaugen_matches_wafo(shared_data):
+def test_torsethaugen_matches_wafo(data_dir):
     """WAFO Torsethaugen(Hm0=7, Tp=11), total and its wind/swell parts at ω = 1: rtol 1e-7."""
     s = Torsethaugen(hs=7.0, tp=11.0)
-    for w, expected in _wafo(shared_data, "Torsethaugen (WAFO"):
+    for w, expected in _wafo(data_dir, "Torsethaugen (WAFO"):
         assert s.density(w) == pytest.approx(expected, rel=1e-7, abs=5e-9)
-    (w_wind, wind), = _wafo(shared_data, "Torsethaugen wind")
-    (w_swell, swell), = _wafo(shared_data, "Torsethaugen swell")
+    (w_wind, wind), = _wafo(data_dir, "Torsethaugen wind")
+    (w_swell, swell), = _wafo(data_dir, "Torsethaugen swell")
     assert s.part_density("wind", np.array([w_wind]))[0] == pytest.approx(wind, rel=1e-7)
     assert s.part_density("swell", np.array([w_swell]))[0] == pytest.approx(swell, rel=1e-7)
 
 
-def test_ochi_hubble_matches_wafo(shared_data):
+def test_ochi_hubble_matches_wafo(data_dir):
     """WAFO OchiHubble(par=2, Hm0=7) at ω = 1, 2, 3: rtol 1e-7."""
     s = OchiHubble(hs=7.0, par=2)
-    for w, expected in _wafo(shared_data, "OchiHubble"):
+    for w, expected in _wafo(data_dir, "OchiHubble"):
         assert s.density(w) == pytest.approx(expected, rel=1e-7, abs=5e-9)
 
 
-def test_ochi_hubble_table_equals_reference_csv(shared_data):
+def test_ochi_hubble_table_equals_reference_csv(data_dir):
     """The family table in the plugin is the one in ochi_hubble_1976_parameters.csv (exactly)."""
     from seakeep_spectra._ochi_hubble import FAMILY
 
-    with open(shared_data / "../reference/data/ochi_hubble_1976_parameters.csv") as f:
+    with open(data_dir / "../reference/data/ochi_hubble_1976_parameters.csv") as f:
         rows = [r for r in csv.reader(line for line in f if not line.startswith("#"))][1:]
     np.testing.assert_array_equal(FAMILY, np.array([[float(v) for v in r[1:]] for r in rows]))
 
 
-def test_cos2s_peak_matches_wafo(shared_data):
+def test_cos2s_peak_matches_wafo(data_dir):
     """WAFO cos-2s, s = 15: D(0) = 1.10168934 (rtol 1e-8)."""
-    (value,) = [float(r["S_or_value"]) for r in _oracles(shared_data) if r["model"].startswith("Spreading")]
+    (value,) = [float(r["S_or_value"]) for r in _oracles(data_dir) if r["model"].startswith("Spreading")]
     assert seakeep_core.spreading("cos2s", s=15).density(0.0) == pytest.approx(value, rel=1e-8)
 
 
-def test_jonswap_crate_example(shared_data):
+def test_jonswap_crate_example(data_dir):
     """`jonswap` crate README (Hs 2.5 m, Tp 7 s, γ per DNV): γ = 1.932 (3 decimals printed);
     m0 = 0.3897 m² (4 digits; ours is the exact integral, theirs a 200-harmonic sum: rtol 2e-4);
     m2 = 0.5635: their discretisation truncates the ω⁻¹ tail of ω² S, so only 1 % agreement is
     expected (m4 = 2.5620 is a cut-off artefact: the exact m4 of an ω⁻⁵ spectrum is infinite)."""
-    oracle = {r["quantity"].split()[0]: float(r["S_or_value"]) for r in _oracles(shared_data)
+    oracle = {r["quantity"].split()[0]: float(r["S_or_value"]) for r in _oracles(data_dir)
               if r["source"] == "jonswap crate"}
     s = Jonswap(hs=2.5, tp=7.0)
     assert s.gamma == pytest.approx(oracle["gamma"], abs=5e-4)

@@ -19,9 +19,9 @@ K_F = 2 + ROT.astype(int)
 
 
 @pytest.fixture(scope="session")
-def box_dir(shared_data) -> Path:
+def box_dir(data_dir) -> Path:
     """The generated Capytaine box barge (formats.md §11)."""
-    return shared_data / "hydro" / "generated" / "box_barge"
+    return data_dir / "hydro" / "generated" / "box_barge"
 
 
 @pytest.fixture(scope="session")

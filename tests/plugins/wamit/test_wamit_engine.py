@@ -37,9 +37,9 @@ def barge(box_dir):
 
 
 @pytest.fixture(scope="module")
-def sphere(shared_data):
+def sphere(data_dir):
     """WEC-Sim's WAMIT 7.2 sphere (ρ = 1000 kg/m³ per the run's README; not in the files)."""
-    return open_hydrodb(shared_data / "hydro/real/wecsim/wamit/sphere/sphere.out", rho=1000.0).dataset
+    return open_hydrodb(data_dir / "hydro/real/wecsim/wamit/sphere/sphere.out", rho=1000.0).dataset
 
 
 def test_box_barge_matches_capytaine_reference(barge, box_ref):
@@ -137,17 +137,17 @@ def test_real_sphere_metadata(sphere):
     np.testing.assert_allclose(sphere.added_mass_inf.values[0, 2, 2], 130.8590 * 1000, rtol=1e-6)
 
 
-def test_any_member_or_the_stem_opens_the_run(shared_data, sphere):
+def test_any_member_or_the_stem_opens_the_run(data_dir, sphere):
     """Opening ``sphere.3`` or the stem ``sphere`` finds the same sibling files."""
-    folder = shared_data / "hydro/real/wecsim/wamit/sphere"
+    folder = data_dir / "hydro/real/wecsim/wamit/sphere"
     for path in (folder / "sphere.3", folder / "sphere"):
         ds = WamitEngine().open(path, rho=1000.0).dataset
         np.testing.assert_array_equal(ds.added_mass.values, sphere.added_mass.values)
 
 
-def test_multibody_rm3_needs_body(shared_data):
+def test_multibody_rm3_needs_body(data_dir):
     """RM3 (float + spar): modes 1–12; the error lists both bodies; body=2 is the spar at ZBODY = −21.29 m."""
-    path = shared_data / "hydro/real/wecsim/wamit/rm3/rm3.1"
+    path = data_dir / "hydro/real/wecsim/wamit/rm3/rm3.1"
     with pytest.raises(HydroDBError, match=r"2 bodies: 1 \(float\), 2 \(spar\)"):
         WamitEngine().open(path, rho=1000.0)
     spar = WamitEngine().open(path, rho=1000.0, body=2).dataset
@@ -196,9 +196,9 @@ def test_missing_constants_default_with_warnings(box_dir):
     assert (ds.attrs["rho"], ds.attrs["g"], ds.attrs["water_depth"]) == (1025.0, 9.81, np.inf)
 
 
-def test_option_that_contradicts_the_run_warns(shared_data):
+def test_option_that_contradicts_the_run_warns(data_dir):
     with pytest.warns(SeakeepWarning, match=r"sphere.out 'Gravity:' says 9.81"):
-        WamitEngine().open(shared_data / "hydro/real/wecsim/wamit/sphere/sphere.1", rho=1000.0, g=9.80665)
+        WamitEngine().open(data_dir / "hydro/real/wecsim/wamit/sphere/sphere.1", rho=1000.0, g=9.80665)
 
 
 def test_haskind_excitation_option(tmp_path, box_dir):
@@ -211,8 +211,8 @@ def test_haskind_excitation_option(tmp_path, box_dir):
     assert ds.attrs["source_excitation_file"] == "b.2"
 
 
-def test_guess_can_open(shared_data, tmp_path):
-    folder = shared_data / "hydro/real/wecsim/wamit/sphere"
+def test_guess_can_open(data_dir, tmp_path):
+    folder = data_dir / "hydro/real/wecsim/wamit/sphere"
     eng = WamitEngine()
     assert eng.guess_can_open(folder / "sphere.1") and eng.guess_can_open(folder / "sphere.out")
     assert eng.guess_can_open(folder / "sphere")  # the stem
@@ -230,12 +230,12 @@ def test_registered_through_the_entry_point():
     assert seakeep_core.default_registry().get("hydrodb_engine", "wamit") is WamitEngine
 
 
-def test_origin_and_gravity_terms(shared_data, sphere):
+def test_origin_and_gravity_terms(data_dir, sphere):
     """sphere.out: CoG (0, 0, 0) in body axes → hydrostatics_gravity "included" at (0, 0, −2); origin=
     shifts the reference point, COB and CoG into ship axes and leaves the coefficients unchanged."""
     assert sphere.attrs["hydrostatics_gravity"] == "included"
     np.testing.assert_allclose(sphere.attrs["hydrostatics_cog"], [0, 0, -2])
-    moved = WamitEngine().open(shared_data / "hydro/real/wecsim/wamit/sphere/sphere.1", rho=1000.0,
+    moved = WamitEngine().open(data_dir / "hydro/real/wecsim/wamit/sphere/sphere.1", rho=1000.0,
                                origin=(0.0, 0.0, 5.0)).dataset
     np.testing.assert_allclose(moved.attrs["reference_point"], [0, 0, 3])
     np.testing.assert_allclose(moved.attrs["center_of_buoyancy"], [0, 0, 3.126361])

@@ -57,10 +57,10 @@ def test_given_frequency_and_too_short_records(known):
 
 
 @pytest.fixture(scope="module")
-def barge_runs(tmp_path_factory, writer, shared_data):
+def barge_runs(tmp_path_factory, writer, data_dir):
     """Regular runs of the box barge (3 ω × 2 headings), motions from its known RAO, roll/pitch/yaw in deg,
     0.5 % noise, written to files."""
-    ref = np.load(shared_data / "hydro" / "generated" / "box_barge" / "box_barge_reference.npz")
+    ref = np.load(data_dir / "hydro" / "generated" / "box_barge" / "box_barge_reference.npz")
     pick_w, pick_h = [1, 4, 7], [2, 4]  # ω = 0.5, 1.1, 1.7 rad/s; headings 90°, 180°
     rao = np.conj(ref["rao"])[np.ix_(pick_w, pick_h)]
     omega, heading = ref["rao_omega"][pick_w], ref["wave_direction_rad"][pick_h]
@@ -160,10 +160,10 @@ def test_overtaking_waves_conjugate():
                          missing_dofs="zero", method="regular")
 
 
-def test_excitation_of_a_restrained_body(tmp_path, writer, shared_data):
+def test_excitation_of_a_restrained_body(tmp_path, writer, data_dir):
     """Box-barge excitation (Capytaine, conjugated) at 2 ω, β = 135°, forces written in kN and kN·m with
     1 % noise: recovered within 1 % of each DOF's largest value, returned in the HydroDB layout."""
-    ref = np.load(shared_data / "hydro" / "generated" / "box_barge" / "box_barge_reference.npz")
+    ref = np.load(data_dir / "hydro" / "generated" / "box_barge" / "box_barge_reference.npz")
     rng = np.random.default_rng(5)
     paths = []
     for i in (3, 6):
