@@ -16,7 +16,7 @@ from seakeep_spectra import Bretschneider, Jonswap, JonswapIttc, OchiHubble, Pie
 
 import seakeep_core
 
-ORACLE_CSV = "../reference/data/spectrum_test_oracles_from_public_code.csv"
+ORACLE_CSV = "reference/spectrum_test_oracles_from_public_code.csv"
 
 
 def _oracles(data_dir):
