@@ -66,7 +66,7 @@ def test_ochi_hubble_table_equals_reference_csv(data_dir):
     """The family table in the plugin is the one in ochi_hubble_1976_parameters.csv (exactly)."""
     from seakeep_spectra._ochi_hubble import FAMILY
 
-    with open(data_dir / "../reference/data/ochi_hubble_1976_parameters.csv") as f:
+    with open(data_dir / "reference/ochi_hubble_1976_parameters.csv") as f:
         rows = [r for r in csv.reader(line for line in f if not line.startswith("#"))][1:]
     np.testing.assert_array_equal(FAMILY, np.array([[float(v) for v in r[1:]] for r in rows]))
 
