@@ -37,6 +37,7 @@ _EXPORTS: dict[str, str] = {
     "TuningResult": ".motions",
     "solve_motion_table": ".motions",
     "MotionRAOTable": ".motions",
+    "PhysicalChecks": ".motions",
     # responses, waves, statistics
     "Response": ".responses",
     "Spectrum": ".waves",

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._columns import column, report_units
 from ..conventions import ms_to_knots
 from ._output import write_csv
 
@@ -37,17 +38,27 @@ def _criteria_in_sea_states(analysis, result, out):
             stat = np.asarray(crit.statistic(moments), float)
             util = np.asarray(crit.utilisation(moments), float)
             worst[(sea_name, crit.key)] = float(np.max(util))
+            scale, units = _criterion_units(crit)
             for j, psi in enumerate(analysis.ship_headings):
                 for s, u in enumerate(analysis.speeds):
                     rows.append((sea_name, crit.key, crit.response, float(np.rad2deg(psi)), float(ms_to_knots(u)),
-                                 float(stat[j, s]), crit.allowable * crit.safety_margin, float(util[j, s]),
-                                 "yes" if util[j, s] <= 1.0 else "no"))
+                                 float(stat[j, s]) * scale, crit.allowable * crit.safety_margin * scale, units,
+                                 float(util[j, s]), "yes" if util[j, s] <= 1.0 else "no"))
     write_csv(out / "criteria.csv", ["sea_state", "criterion", "response", "ship_heading_deg", "speed_kn",
-                                     "statistic_si", "allowable_si", "utilisation", "satisfied"], rows)
+                                     "statistic", "allowable", "units", "utilisation", "satisfied"], rows)
     summary = result.criteria.setdefault("summary", [])
     summary.append("")
     summary.append("criteria in the sea states (largest utilisation over ship headings and speeds, <= 1 is met):")
     summary.extend(f"  {sea} / {key}: {u:.3g}" for (sea, key), u in worst.items())
+
+
+def _criterion_units(crit) -> tuple[float, str]:
+    """Scale from SI and the unit of a criterion's statistic in tables: the unit its allowable is written in."""
+    from ..criteria._units import parse_units
+
+    if crit.units:
+        return 1.0 / parse_units(crit.units, where=f"criterion {crit.key!r}")[1], str(crit.units)
+    return 1.0, "SI"
 
 
 def _limiting_hs(analysis, result, out):
@@ -84,16 +95,24 @@ def _limiting_hs(analysis, result, out):
 
 
 def _write_rms_per_unit_hs(path, moments, period_kind: str) -> None:
-    """SKP's table g(T; V, μ): RMS response per unit Hs [SI/m] against the spectral period."""
-    rms = np.sqrt(moments.sel(order=0)).transpose("response", "period", "ship_heading", "speed")
-    rows = []
-    for r, label in enumerate(rms["response"].values):
-        for p, period in enumerate(rms["period"].values):
-            for j, psi in enumerate(rms["ship_heading"].values):
-                for s, u in enumerate(rms["speed"].values):
-                    rows.append((str(label), float(period), float(np.rad2deg(psi)), float(ms_to_knots(u)),
-                                 float(rms.values[r, p, j, s])))
-    write_csv(path, ["response", f"{period_kind}_s", "ship_heading_deg", "speed_kn", "rms_per_unit_hs"], rows)
+    """SKP's table g(T; V, μ): RMS response per unit Hs against the spectral period.
+
+    One row per (period, ship heading, speed), a column ``<label>_rms_per_unit_hs_<u>_per_m`` per response
+    (u the report unit of the response: deg for rad, g for m/s², …).
+    """
+    rms = np.sqrt(moments.sel(order=0)).transpose("period", "ship_heading", "speed", "response")
+    units = dict(zip(moments["response"].values.tolist(), moments["units"].values.tolist(), strict=True)) \
+        if "units" in moments.coords else {}
+    grid = np.meshgrid(rms["period"].values, np.rad2deg(rms["ship_heading"].values),
+                       ms_to_knots(rms["speed"].values), indexing="ij")
+    header = [f"{period_kind}_s", "ship_heading_deg", "speed_kn"]
+    columns = [g.ravel() for g in grid]
+    values = rms.values.reshape(-1, rms.sizes["response"])
+    for r, label in enumerate(rms["response"].values.tolist()):
+        scale, unit = report_units(units.get(label))
+        header.append(column(f"{label}_rms_per_unit_hs", f"{unit}/m" if unit else "1/m"))
+        columns.append(scale * values[:, r])
+    write_csv(path, header, zip(*(np.asarray(c, float).tolist() for c in columns), strict=True))
 
 
 def _tp_ratio(spectrum_name: str, period_kind: str) -> float:

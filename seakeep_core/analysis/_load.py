@@ -12,7 +12,10 @@ import numpy as np
 from .._suggest import did_you_mean
 from ..conventions import knots_to_ms
 from ..errors import AnalysisFileError, SeakeepError
+from ..factories import parameter_names
 from ..registry import Registry, default_registry
+from ._checks import enforce as enforce_checks
+from ._checks import physical_checks
 from ._fields import Checker
 from ._schema import ANALYSIS
 
@@ -40,6 +43,7 @@ class Analysis:
     criteria: Any
     operability: dict | None
     output: dict
+    checks: Any = None  # PhysicalChecks for solve_motions (those the [checks] table allows are off)
 
 
 def edge_units(params: dict) -> dict:
@@ -71,7 +75,7 @@ def build_component(checker: Checker, kind: str, name_key: str, table: Any, path
                                 f"{did_you_mean(name, available)}; available: {', '.join(available) or 'none'}")
     cls = registry.get(kind, name)
     params = {**edge_units(params), **(extra or {})}
-    fields = {a.name for a in attrs.fields(cls)} if attrs.has(cls) else None
+    fields = parameter_names(cls)
     if fields is not None:
         for key in params:
             if key not in fields:
@@ -168,6 +172,8 @@ def load_analysis(path, *, registry: Registry | None = None) -> Analysis:
         loading.metacentric_heights(hydrodb)
     except SeakeepError as exc:
         raise AnalysisFileError(f"{path}: [loading]: {exc}") from None
+    checks = physical_checks(checker, doc["checks"] or checker.table({}, ANALYSIS["checks"].schema, "checks"))
+    enforce_checks(checker, checks, loading, loading_t, hydrodb)
     return Analysis(file=path, title=doc["title"], vessel_name=vessel["name"], hydrodb=hydrodb, loading=loading,
                     damping=damping, speeds=speeds, headings=headings, omegas=omegas,
                     speed_method=motions["speed_method"], linearise_in=motions["linearise_in"],
@@ -175,7 +181,7 @@ def load_analysis(path, *, registry: Registry | None = None) -> Analysis:
                     else float(np.deg2rad(motions["roll_amplitude_deg"])),
                     responses=responses, sea_states=sea_states, ship_headings=ship_headings,
                     duration=float(stats["duration_s"]), criteria=criteria, operability=doc["operability"],
-                    output=output)
+                    output=output, checks=checks)
 
 
 def _tables(checker: Checker, value, key: str) -> list:

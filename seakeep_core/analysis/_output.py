@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .._columns import column, rao_units, report_units
 from ..conventions import ms_to_knots
 from ..plotting import ROTATIONS
 
@@ -40,7 +41,10 @@ def atomic_directory(target: Path) -> Iterator[Path]:
 
 
 def write_csv(path: Path, header: list[str], rows) -> Path:
-    """Write rows (iterables of values) under a header; floats with 6 significant digits."""
+    """Write rows (iterables of values) under a header; floats with 6 significant digits.
+
+    Each header names its unit (``roll_rms_deg``) or is a label (see :mod:`seakeep_core._columns`).
+    """
     with open(path, "w", newline="", encoding="utf-8") as fh:
         writer = csv.writer(fh)
         writer.writerow(header)
@@ -50,19 +54,53 @@ def write_csv(path: Path, header: list[str], rows) -> Path:
 
 
 def write_rao_table(path: Path, motions) -> Path:
-    """Long-format RAO table: period, ω, heading, speed, DOF, amplitude (m/m or deg/m), phase (deg)."""
-    data = motions.data
+    """RAO table, one row per (speed, heading, ω) and two columns per DOF.
+
+    Columns: ``period_s``, ``omega_rad_per_s``, ``heading_deg``, ``speed_kn``, then for each DOF
+    ``<dof>_amplitude_m_per_m`` (translations) or ``<dof>_amplitude_deg_per_m`` (rotations) and
+    ``<dof>_phase_deg``.
+    """
+    data = motions.data.transpose("speed", "heading", "omega", "dof")
+    grid = np.meshgrid(motions.speed, motions.heading, motions.omega, indexing="ij")
+    u, beta, w = (g.ravel() for g in grid)
+    values = data.values.reshape(-1, data.sizes["dof"])
+    header = ["period_s", "omega_rad_per_s", "heading_deg", "speed_kn"]
+    columns = [2 * np.pi / w, w, np.rad2deg(beta), ms_to_knots(u)]
+    for d, dof in enumerate(data["dof"].values):
+        scale, unit = rao_units(dof in ROTATIONS)
+        header += [column(f"{dof}_amplitude", unit), f"{dof}_phase_deg"]
+        columns += [scale * np.abs(values[:, d]), np.rad2deg(np.angle(values[:, d]))]
+    return write_csv(path, header, zip(*(np.asarray(c, float).tolist() for c in columns), strict=True))
+
+
+def write_statistics_table(path: Path, statistics: dict, units: dict, ship_headings, speeds) -> Path:
+    """Short-term statistics, one row per (sea state, ship heading, speed), four columns per response.
+
+    ``statistics`` maps (sea state name, response label) to a :class:`~seakeep_core.Statistics` over
+    (ship_heading, speed); ``units`` maps a response label to its SI unit. Columns: ``sea_state``,
+    ``ship_heading_deg``, ``speed_kn``, then ``<label>_rms_<u>``, ``<label>_significant_<u>``,
+    ``<label>_mpe_<u>`` (u the report unit: deg for rad, g for m/s², …) and ``<label>_tz_s``.
+    """
+    ship_headings, speeds = np.asarray(ship_headings, float), np.asarray(speeds, float)
+    seas = list(dict.fromkeys(sea for sea, _ in statistics))
+    labels = list(dict.fromkeys(label for _, label in statistics))
+    header = ["sea_state", "ship_heading_deg", "speed_kn"]
+    for label in labels:
+        unit = report_units(units[label])[1]
+        header += [column(f"{label}_{name}", unit) for name in ("rms", "significant", "mpe")]
+        header.append(f"{label}_tz_s")
+    shape = (ship_headings.size, speeds.size)
+    psi, u = (g.ravel() for g in np.meshgrid(np.rad2deg(ship_headings), ms_to_knots(speeds), indexing="ij"))
     rows = []
-    for s, u in enumerate(motions.speed):
-        for j, beta in enumerate(motions.heading):
-            for i, w in enumerate(motions.omega):
-                for d, dof in enumerate(data["dof"].values):
-                    x = complex(data.values[i, j, s, d])
-                    amp = np.rad2deg(abs(x)) if dof in ROTATIONS else abs(x)
-                    rows.append((float(2 * np.pi / w), float(w), float(np.rad2deg(beta)),
-                                 float(ms_to_knots(u)), dof, float(amp), float(np.rad2deg(np.angle(x)))))
-    return write_csv(path, ["period_s", "omega_rad_s", "heading_deg", "speed_kn", "dof", "amplitude",
-                            "phase_deg"], rows)
+    for sea in seas:
+        columns = [psi, u]
+        for label in labels:
+            stats, scale = statistics[(sea, label)], report_units(units[label])[0]
+            rms = np.asarray(stats.rms, float).reshape(shape).ravel()
+            mpe = np.asarray(stats.mpe, float).reshape(shape).ravel()
+            columns += [scale * rms, 2 * scale * rms, scale * mpe, np.asarray(stats.tz, float).reshape(shape).ravel()]
+        rows += [(sea, *values) for values in zip(*(c.tolist() for c in columns), strict=True)]
+    return write_csv(path, header, rows)
 
 
 def write_motions_netcdf(path: Path, motions) -> Path:

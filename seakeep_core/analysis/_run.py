@@ -8,8 +8,9 @@ from pathlib import Path
 import attrs
 import numpy as np
 
-from ..conventions import STANDARD_GRAVITY, ms_to_knots
-from ._output import atomic_directory, write_csv, write_motions_netcdf, write_rao_table
+from .._columns import report_units
+from ..conventions import ms_to_knots
+from ._output import atomic_directory, write_motions_netcdf, write_rao_table, write_statistics_table
 
 Progress = Callable[[str, int, int], None]
 
@@ -74,7 +75,7 @@ def _motions(analysis, result, out):
     result.motions = solve_motions(analysis.hydrodb, analysis.loading, damping=analysis.damping,
                                    speeds=analysis.speeds, headings=analysis.headings, omegas=analysis.omegas,
                                    sea_state=sea, roll_amplitude=analysis.roll_amplitude,
-                                   speed_method=analysis.speed_method)
+                                   speed_method=analysis.speed_method, checks=analysis.checks)
 
 
 def _motion_outputs(analysis, result, out):
@@ -97,36 +98,17 @@ def _responses(analysis, result, out):
 def _statistics(analysis, result, out):
     from ..statistics import short_term
 
-    rows = []
     for sea_name, sea in analysis.sea_states.items():
         for key, transfer in result.transfers.items():
-            response = next(r for r in analysis.responses if r.key == key)
-            stats = short_term(transfer, sea, ship_heading=analysis.ship_headings, speed=analysis.speeds,
-                               duration=analysis.duration)
-            result.statistics[(sea_name, key)] = stats
-            rms = np.asarray(stats.rms, float).reshape(analysis.ship_headings.size, analysis.speeds.size)
-            mpe = np.asarray(stats.mpe, float).reshape(rms.shape)
-            tz = np.asarray(stats.tz, float).reshape(rms.shape)
-            for j, psi in enumerate(analysis.ship_headings):
-                for s, u in enumerate(analysis.speeds):
-                    rows.append((sea_name, key, response.units, float(np.rad2deg(psi)), float(ms_to_knots(u)),
-                                 float(rms[j, s]), float(2 * rms[j, s]), float(tz[j, s]), float(mpe[j, s])))
-    write_csv(out / "statistics.csv", ["sea_state", "response", "units", "ship_heading_deg", "speed_kn", "rms",
-                                       "significant", "tz_s", "mpe"], rows)
+            result.statistics[(sea_name, key)] = short_term(transfer, sea, ship_heading=analysis.ship_headings,
+                                                            speed=analysis.speeds, duration=analysis.duration)
+    write_statistics_table(out / "statistics.csv", result.statistics, {r.key: r.units for r in analysis.responses},
+                           analysis.ship_headings, analysis.speeds)
     if analysis.output["plots"]:
         from ._plots import plot_statistics_polar
 
         for sea_name in analysis.sea_states:
             plot_statistics_polar(analysis, result, sea_name, out / f"polar_{_slug(sea_name)}.png")
-
-
-def _report_units(units: str) -> tuple[float, str]:
-    """Scale and name for reports: rad → deg, m/s² → g; other SI units unchanged."""
-    if units == "rad":
-        return 180.0 / np.pi, "deg"
-    if units in ("m/s²", "m/s**2", "m/s2"):
-        return 1.0 / STANDARD_GRAVITY, "g"
-    return 1.0, units
 
 
 def _slug(text: str) -> str:
@@ -154,7 +136,7 @@ def _summary(analysis, result, out):
         lines.append("significant amplitudes (2√m0), smallest and largest over ship headings and speeds:")
     for (sea_name, key), stats in result.statistics.items():
         units = next(r.units for r in analysis.responses if r.key == key)
-        scale, shown = _report_units(units)
+        scale, shown = report_units(units)
         sig = np.asarray(stats.significant, float) * scale
         lines.append(f"  {sea_name} / {key}: {np.nanmin(sig):.3g} to {np.nanmax(sig):.3g} {shown}")
     for line in result.criteria.get("summary", []):

@@ -67,6 +67,17 @@ OPERABILITY = {
     "periods_s": F("numbers", help="period grid for limiting Hs in s"),
     "method": F("string", default="count", choices=("count", "weibull")),
 }
+CHECKS = {
+    "displacement_tolerance": F("number", default=0.05, exclusive_minimum=0.0,
+                                help="largest relative difference of ∇ = m/ρ from the database's displaced volume"),
+    "allow_displacement_mismatch": F("bool", default=False, help="run although ∇ differs beyond the tolerance"),
+    "roll_period_s": F("numbers", length=2, default=[3.0, 40.0], help="plausible roll natural period [low, high] s"),
+    "heave_period_s": F("numbers", length=2, default=[2.0, 20.0], help="plausible heave natural period, s"),
+    "pitch_period_s": F("numbers", length=2, default=[2.0, 20.0], help="plausible pitch natural period, s"),
+    "allow_implausible_periods": F("bool", default=False, help="run although a natural period is outside its band"),
+    "block_coefficient": F("numbers", length=2, default=[0.3, 1.0], help="plausible Cb = ∇/(Lpp B T) [low, high]"),
+    "allow_implausible_block_coefficient": F("bool", default=False, help="run although Cb is outside its band"),
+}
 OUTPUT = {
     "plots": F("bool", default=True, help="write PNG figures"),
     "netcdf": F("bool", default=True, help="write netCDF tables"),
@@ -84,4 +95,5 @@ ANALYSIS = {
     "criteria": F("table", schema=CRITERIA),
     "operability": F("table", schema=OPERABILITY),
     "output": F("table", schema=OUTPUT),
+    "checks": F("table", schema=CHECKS, help="physical consistency checks of [loading] against the database"),
 }

@@ -13,6 +13,7 @@ from collections.abc import Sequence
 import numpy as np
 import xarray as xr
 
+from .._arguments import angle_argument, speed_argument
 from ..errors import InputError
 from ..statistics import response_moments
 from ..statistics._skp import unit_hs_sea_states
@@ -25,9 +26,10 @@ def _units_coordinate(transfer, labels) -> list[str] | None:
     return [str(units)] * len(labels) if units else None
 
 
-def unit_hs_moments(transfer, periods, *, spectrum="issc", period_kind: str = "tp", ship_heading=np.pi,
-                    speed=0.0, wave_direction: float = 0.0, spreading=None, omega=None, direction=None,
-                    orders=(0, 1, 2, 4), energy_tolerance: float = 1e-2) -> xr.DataArray:
+def unit_hs_moments(transfer, periods, *, spectrum="issc", period_kind: str = "tp", ship_heading=None,
+                    speed=None, wave_direction=None, spreading=None, omega=None, direction=None,
+                    orders=(0, 1, 2, 4), energy_tolerance: float = 1e-2, ship_heading_deg=None, speed_kn=None,
+                    wave_direction_deg=None) -> xr.DataArray:
     """Moments of responses in unit-Hs sea states over a period grid, ready for :func:`limiting_hs`.
 
     Parameters
@@ -43,12 +45,13 @@ def unit_hs_moments(transfer, periods, *, spectrum="issc", period_kind: str = "t
     period_kind : {"tp", "tz", "t1"}
         The spectrum parameter the periods are.
     ship_heading : float or array_like
-        Ship heading(s) ψ [rad] relative to the mean wave direction's frame; the relative wave heading
-        is β = ``wave_direction`` − ψ (π: head seas for waves along 0).
+        Ship heading(s) ψ [rad] relative to the mean wave direction's frame (default π); the relative
+        wave heading is β = ``wave_direction`` − ψ (π: head seas for waves along 0). Or
+        ``ship_heading_deg`` [deg], not both.
     speed : float or array_like
-        Ship speed(s) [m/s], among the transfer's.
+        Ship speed(s) [m/s], among the transfer's (default 0); or ``speed_kn`` [kn], not both.
     wave_direction : float
-        Mean propagation direction θ̄ of the waves [rad].
+        Mean propagation direction θ̄ of the waves [rad] (default 0); or ``wave_direction_deg`` [deg].
     spreading : Spreading, optional
         Directional spreading; ``None`` for long-crested seas.
     omega, direction : array_like, optional
@@ -65,6 +68,9 @@ def unit_hs_moments(transfer, periods, *, spectrum="issc", period_kind: str = "t
         Moments with dims (``response``, ``period``, ``ship_heading``, ``speed``, ``order``), a
         ``units`` coordinate on ``response`` and ``period.attrs["period_kind"]``.
     """
+    ship_heading = angle_argument("ship_heading", ship_heading, ship_heading_deg, default=np.pi)
+    speed = speed_argument("speed", speed, speed_kn, default=0.0)
+    wave_direction = float(angle_argument("wave_direction", wave_direction, wave_direction_deg, default=0.0))
     periods = np.atleast_1d(np.asarray(periods, dtype=float))
     if periods.ndim != 1 or not np.all(np.isfinite(periods) & (periods > 0)) or np.any(np.diff(periods) <= 0):
         raise InputError(f"periods must be finite, > 0 s and increasing, got {periods}")

@@ -8,6 +8,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from .._columns import UNITLESS, column, report_units
+from ..conventions import KNOT
 from ..errors import InputError
 
 
@@ -32,8 +34,9 @@ def write_table(result: xr.Dataset, path, *, variables: list[str] | None = None)
         The table to write.
     path : str or pathlib.Path
         ``.csv``: one row per combination of the coordinates (variables broadcast against each
-        other), SI units, a ``#`` comment line per variable giving its units; ``.nc``: netCDF (classic 64-bit format
-        through scipy, as the rest of seakeep).
+        other), each column named with its unit (``tz_s``, ``ship_heading_deg``, ``speed_kn``,
+        ``limiting_hs_m``, ``operability_pct``; angles in degrees, speeds in knots); ``.nc``: netCDF
+        (classic 64-bit format through scipy, as the rest of seakeep) in SI with ``units`` attributes.
     variables : list of str, optional
         Data variables to write (default: all).
 
@@ -61,11 +64,27 @@ def write_table(result: xr.Dataset, path, *, variables: list[str] | None = None)
     dims = arrays[0].dims
     arrays = [a.transpose(*dims) for a in arrays]
     grids = np.meshgrid(*(ds[d].values for d in dims), indexing="ij")
+    shown = [_shown(ds, name) for name in (*dims, *names)]
     with path.open("w", newline="", encoding="utf-8") as fh:
-        for name in (*dims, *names):
-            fh.write(f"# {name}: {ds[name].attrs.get('units', '-')}\n")
         writer = csv.writer(fh)
-        writer.writerow([*dims, *names])
-        for row in zip(*(g.ravel() for g in grids), *(a.values.ravel() for a in arrays), strict=True):
+        writer.writerow([header for header, _ in shown])
+        columns = [*(g.ravel() for g in grids), *(a.values.ravel() for a in arrays)]
+        columns = [c if c.dtype.kind in "OUS" else scale * np.asarray(c, float)
+                   for c, (_, scale) in zip(columns, shown, strict=True)]
+        for row in zip(*columns, strict=True):
             writer.writerow([v if isinstance(v, str) else f"{v:.10g}" for v in row])
     return path
+
+
+def _shown(ds: xr.Dataset, name: str) -> tuple[str, float]:
+    """Column header with its unit, and the scale from the SI value: ship headings in deg, speeds in kn."""
+    units = str(ds[name].attrs.get("units", ""))
+    if name == "period":
+        kind = ds["period"].attrs.get("period_kind") or ds.attrs.get("period_kind") or "period"
+        return f"{'tp' if kind == 'modal' else kind}_s", 1.0
+    if name == "speed" and units in ("m/s", ""):
+        return "speed_kn", 1.0 / KNOT
+    if name in UNITLESS or ds[name].dtype.kind in "OUS":
+        return name, 1.0
+    scale, unit = report_units(units)
+    return column(name, unit), scale

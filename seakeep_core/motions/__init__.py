@@ -1,5 +1,6 @@
 """Equations of motion: loading conditions, damping models and motion RAOs."""
 
+from ._checks import PhysicalChecks
 from ._damping import DampingContext, DampingModel
 from ._loading import LoadingCondition
 from ._rao import MotionRAO
@@ -7,5 +8,5 @@ from ._solve import solve_motions
 from ._table import MotionRAOTable, solve_motion_table
 from ._tuning import TuningResult, tune_damping
 
-__all__ = ["DampingContext", "DampingModel", "LoadingCondition", "MotionRAO", "MotionRAOTable", "TuningResult",
-           "solve_motion_table", "solve_motions", "tune_damping"]
+__all__ = ["DampingContext", "DampingModel", "LoadingCondition", "MotionRAO", "MotionRAOTable", "PhysicalChecks",
+           "TuningResult", "solve_motion_table", "solve_motions", "tune_damping"]

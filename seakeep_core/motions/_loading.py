@@ -2,14 +2,10 @@
 
 from __future__ import annotations
 
-import warnings
-
 import attrs
 import numpy as np
 
-from ..errors import InputError, SeakeepWarning
-
-_FS_TOL = 0.02
+from ..errors import InputError
 
 
 def _vector3(name):
@@ -182,14 +178,11 @@ class LoadingCondition:
         Heave and heave–pitch coupling come from the waterplane (database), roll and pitch from
         C44 = ρg∇·GMT and C55 = ρg∇·GML with the effective metacentric heights, and the yaw
         couplings from the COG (C46 = −ρg∇(x_B − x_G) is taken as 0 for a ship in equilibrium).
+        Whether the mass matches the database's displaced volume is checked by
+        :class:`~seakeep_core.PhysicalChecks` (in :func:`~seakeep_core.solve_motions`), not here.
         """
         rho, g = hydrodb.rho, hydrodb.g
         volume = self.ship_mass(rho) / rho
-        db_volume = hydrodb.attr("displacement_volume")
-        if db_volume is not None and abs(volume / float(db_volume) - 1) > _FS_TOL:
-            warnings.warn(f"{self.name}: mass corresponds to ∇ = {volume:.6g} m³ but the hydro database was "
-                          f"computed for ∇ = {float(db_volume):.6g} m³ (difference > {_FS_TOL:.0%})",
-                          SeakeepWarning, stacklevel=3)
         gmt, gml = self.metacentric_heights(hydrodb)
         c = np.array(hydrodb.dataset["hydrostatic_stiffness"].values, dtype=float)
         out = np.zeros((6, 6))

@@ -7,14 +7,17 @@ from collections.abc import Sequence
 import numpy as np
 import xarray as xr
 
+from .._arguments import SPEED_TOLERANCE, angle_argument, grid_argument, speed_argument
 from .._validation import finite_array
 from ..conventions import DOFS, encounter_frequency
 from ..errors import HydroDBError, InputError
+from ._checks import PhysicalChecks
 from ._coefficients import database_at_speeds, excitation_on_grid, radiation_at_encounter
 from ._damping import DampingContext, DampingModel
 from ._loading import LoadingCondition
 from ._rao import MotionRAO
 
+DEFAULT_CHECKS = PhysicalChecks()
 #: Encounter frequencies below this [rad/s] are clipped (keeping the sign) to keep the system regular.
 MIN_ENCOUNTER_OMEGA = 1e-3
 
@@ -127,8 +130,10 @@ def _as_models(damping) -> tuple[DampingModel, ...]:
 
 
 def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[DampingModel] | DampingModel = (),
-                  speeds=(0.0,), headings=None, omegas=None, sea_state=None, roll_amplitude=None,
-                  speed_method: str = "stf", tolerance: float = 1e-4, max_iterations: int = 50) -> MotionRAO:
+                  speeds=None, headings=None, omegas=None, sea_state=None, roll_amplitude=None,
+                  speed_method: str = "stf", tolerance: float = 1e-4, max_iterations: int = 50,
+                  speeds_kn=None, headings_deg=None, roll_amplitude_deg=None,
+                  checks: PhysicalChecks | None = DEFAULT_CHECKS) -> MotionRAO:
     """Motion RAOs from (−ωe²(M + A(ωe)) + iωe(B(ωe) + B_add) + C) ξ = F(ω, β, U).
 
     Parameters
@@ -139,26 +144,41 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
         Mass, COG, inertia and stability.
     damping : DampingModel or sequence of them
         Additional damping (e.g. ``damping("linear", fraction={"roll": 0.05})``, Ikeda).
-    speeds : sequence of float
-        Forward speeds U [m/s].
+    speeds : sequence of float, optional
+        Forward speeds U [m/s], ≥ 0 (default 0); or ``speeds_kn`` [kn], not both. Sorted increasingly.
     headings : sequence of float, optional
-        Wave headings β [rad]; default the database's, expanded to 0–2π by symmetry.
+        Wave headings β [rad], |β| ≤ 2π (wrapped into [0, 2π) and sorted increasingly); or
+        ``headings_deg`` [deg], not both. Default the database's, expanded to 0–2π by symmetry.
     omegas : sequence of float, optional
-        Absolute wave frequencies ω [rad/s]; default the database's (ω > 0).
+        Absolute wave frequencies ω [rad/s], > 0 (sorted increasingly); default the database's (ω > 0).
     sea_state : SeaState, optional
         For amplitude-dependent damping: stochastic linearisation in this sea state, each RAO
         heading column treated as the mean relative wave direction (see :mod:`._linearise`).
     roll_amplitude : float, optional
-        For amplitude-dependent damping without a sea state: linearise at this roll amplitude [rad].
+        For amplitude-dependent damping without a sea state: linearise at this roll amplitude [rad]
+        (or ``roll_amplitude_deg`` [deg], not both).
     speed_method : {"stf", "encounter"}
         Forward-speed approximation for zero-speed databases.
     tolerance, max_iterations
         Convergence control of the stochastic-linearisation loop (relative change of σ_φ̇).
+    speeds_kn, headings_deg, roll_amplitude_deg
+        The same in knots and degrees.
+    checks : PhysicalChecks or None
+        Plausibility of the loading condition against the database (displacement, natural periods,
+        block coefficient; docs/motions.md); ``None`` skips them.
 
     Returns
     -------
     MotionRAO
-        dims ``(omega, heading, speed, dof)``, per unit wave amplitude.
+        dims ``(omega, heading, speed, dof)``, per unit wave amplitude, with ``omega``, ``heading`` and
+        ``speed`` in increasing order.
+
+    Raises
+    ------
+    InputError
+        Naming the argument: degrees passed as radians, both of a pair (``headings``/``headings_deg``)
+        given, repeated or non-finite values, negative speeds, or a loading condition that fails
+        ``checks``.
     """
     from ..hydrodb import HydroDB
 
@@ -170,18 +190,28 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
     db = hydrodb
     if loading.draft is not None:
         db = db.interp(draft=loading.draft)
-    speeds = finite_array("speeds [m/s]", speeds, ndim=1)
-    if np.any(speeds < 0):
-        raise InputError(f"speeds must be >= 0 m/s, got {speeds.tolist()}")
-    heading = _default_headings(db) if headings is None else finite_array("headings [rad]", headings, ndim=1)
+    speeds = grid_argument("speeds_kn" if speeds_kn is not None else "speeds",
+                           speed_argument("speeds", speeds, speeds_kn, default=0.0),
+                           tolerance=SPEED_TOLERANCE, unit="m/s")
+    if headings is None and headings_deg is None:
+        heading = _default_headings(db)
+    else:
+        heading = grid_argument("headings_deg" if headings_deg is not None else "headings",
+                                angle_argument("headings", headings, headings_deg), tolerance=1e-9,
+                                unit="rad", periodic=True)
+    roll_amplitude = None if roll_amplitude is None and roll_amplitude_deg is None else \
+        angle_argument("roll_amplitude", roll_amplitude, roll_amplitude_deg)
     if omegas is None:
         omega = db.omega[db.omega > 0]
     else:
         omega = finite_array("omegas [rad/s]", omegas, ndim=1)
         if np.any(omega <= 0):
             raise InputError(f"omegas must be > 0 rad/s, got {omega.tolist()}")
+        omega = grid_argument("omegas", omega, tolerance=0.0, unit="rad/s")
     if omega.size == 0:
         raise HydroDBError("the hydro database has no frequency > 0")
+    if checks is not None:
+        checks.enforce(loading, db)
     system = MotionSystem(db, loading, omega, heading, speeds, speed_method)
     fixed = [m for m in models if not m.amplitude_dependent]
     varying = [m for m in models if m.amplitude_dependent]

@@ -14,6 +14,7 @@ import attrs
 import numpy as np
 import xarray as xr
 
+from .._arguments import angle_argument
 from .._validation import increasing
 from ..errors import InputError
 from ._rao import MotionRAO
@@ -57,9 +58,10 @@ class MotionRAOTable:
                                                                      "picked_by": method})
 
 
-def solve_motion_table(hydrodb, loading, *, damping, hs, tp, spectrum: str = "jonswap", direction: float = 0.0,
+def solve_motion_table(hydrodb, loading, *, damping, hs, tp, spectrum: str = "jonswap", direction=None,
                        spreading=None, spectrum_parameters: dict | None = None,
-                       progress: Callable[[int, int], None] | None = None, **solve_options) -> MotionRAOTable:
+                       progress: Callable[[int, int], None] | None = None, direction_deg=None,
+                       **solve_options) -> MotionRAOTable:
     """Solve the motions with stochastically linearised damping for every sea state of an Hs × Tp grid.
 
     Parameters
@@ -71,19 +73,22 @@ def solve_motion_table(hydrodb, loading, *, damping, hs, tp, spectrum: str = "jo
     spectrum : str
         Registered spectrum name, built as ``spectrum(name, hs=…, tp=…, **spectrum_parameters)``.
     direction : float
-        Mean propagation direction θ̄ [rad] (earth frame) of the sea states; each RAO heading column is
-        taken as the mean relative direction (see :func:`solve_motions`).
+        Mean propagation direction θ̄ [rad] (earth frame, default 0) of the sea states; each RAO heading
+        column is taken as the mean relative direction (see :func:`solve_motions`). Or
+        ``direction_deg`` [deg], not both.
     spreading : Spreading, optional
         Directional spreading (``None``: long-crested).
     progress : callable, optional
         ``progress(done, total)`` after each sea state.
     **solve_options
-        Passed to :func:`seakeep_core.solve_motions` (speeds, headings, omegas, tolerance, …).
+        Passed to :func:`seakeep_core.solve_motions` (speeds or speeds_kn, headings or headings_deg,
+        omegas, tolerance, checks, …).
     """
     from ..factories import spectrum as make_spectrum
     from ..waves import SeaState
     from ._solve import solve_motions
 
+    direction = float(angle_argument("direction", direction, direction_deg, default=0.0))
     hs = increasing("hs [m]", hs)
     tp = increasing("tp [s]", tp)
     if np.any(hs <= 0) or np.any(tp <= 0):

@@ -8,12 +8,11 @@ import attrs
 import numpy as np
 import xarray as xr
 
+from .._arguments import SPEED_TOLERANCE
 from ..conventions import KNOT
 from ..errors import InputError
 
 _TRANSFER_DIMS = ("omega", "heading", "speed", "response")
-#: speeds closer than this [m/s] are the same speed
-SPEED_TOLERANCE = 1e-6
 
 
 @attrs.frozen(eq=False)

@@ -32,6 +32,7 @@ import numpy as np
 import scipy.sparse as sp
 import xarray as xr
 
+from .._arguments import angle_argument, speed_argument
 from ..conventions import encounter_frequency
 from ..errors import InputError, SeakeepWarning
 from ._inputs import Transfer, angles, sea_state_arrays, speed_index, transfer_arrays
@@ -45,8 +46,9 @@ _GATHER_COST = 10.0
 _EINSUM_COMBINATIONS = 8
 
 
-def response_moments(transfer, sea_state, *, ship_heading=0.0, speed=0.0, orders=(0, 1, 2, 4), g=None,
-                     water_depth=None, energy_tolerance=1e-3, method="auto") -> xr.DataArray:
+def response_moments(transfer, sea_state, *, ship_heading=None, speed=None, orders=(0, 1, 2, 4), g=None,
+                     water_depth=None, energy_tolerance=1e-3, method="auto", ship_heading_deg=None,
+                     speed_kn=None) -> xr.DataArray:
     """Spectral moments of responses in the encounter-frequency domain.
 
     Parameters
@@ -64,10 +66,12 @@ def response_moments(transfer, sea_state, *, ship_heading=0.0, speed=0.0, orders
         elevation). Optional ``labels`` / ``parameters`` (dict of per-sea-state arrays) become
         coordinates of the ``sea_state`` dim.
     ship_heading : float or array_like
-        Ship heading(s) ψ [rad] in the frame of ``direction``; the relative wave heading is θ − ψ.
+        Ship heading(s) ψ [rad] in the frame of ``direction``, |ψ| ≤ 2π (default 0); the relative wave
+        heading is θ − ψ. Or ``ship_heading_deg`` [deg], not both. Results follow the order given.
     speed : float or array_like
-        Ship speed(s) U [m/s]; each must be one of the transfer's speeds (selected exactly, within
-        1e-6 m/s; no interpolation), otherwise :class:`InputError` names it.
+        Ship speed(s) U [m/s], ≥ 0 (default 0), or ``speed_kn`` [kn], not both; each must be one of the
+        transfer's speeds (selected exactly, within 1e-6 m/s; no interpolation), otherwise
+        :class:`InputError` names it.
     orders : sequence of float
         Moment orders n ≥ 0 [-]; m_n has units (response units)²·(rad/s)^n.
     g, water_depth : float, optional
@@ -77,6 +81,8 @@ def response_moments(transfer, sea_state, *, ship_heading=0.0, speed=0.0, orders
         outside the transfer's frequency range, where the response is taken as zero.
     method : {"auto", "heading_first", "frequency_first"}
         Contraction order; ``"auto"`` picks the cheaper one (same result to rounding).
+    ship_heading_deg, speed_kn : float or array_like, optional
+        The ship heading(s) in degrees and speed(s) in knots, instead of ``ship_heading`` / ``speed``.
 
     Returns
     -------
@@ -96,8 +102,8 @@ def response_moments(transfer, sea_state, *, ship_heading=0.0, speed=0.0, orders
     tr = transfer if isinstance(transfer, Transfer) else transfer_arrays(transfer, g, water_depth,
                                                                          check_finite=False)
     omega, direction, variance, batched = sea_state_arrays(sea_state)
-    psi = angles(ship_heading, "ship_heading")
-    speeds, u_index = speed_index(tr, speed)
+    psi = angles(angle_argument("ship_heading", ship_heading, ship_heading_deg, default=0.0), "ship_heading")
+    speeds, u_index = speed_index(tr, speed_argument("speed", speed, speed_kn, default=0.0))
     order = np.atleast_1d(np.asarray(orders, dtype=float))
     if order.ndim != 1 or order.size == 0 or not np.all(np.isfinite(order)) or np.any(order < 0):
         raise InputError(f"orders must be a non-empty sequence of finite numbers >= 0, got {orders!r}")

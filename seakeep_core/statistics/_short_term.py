@@ -8,6 +8,7 @@ import attrs
 import numpy as np
 import xarray as xr
 
+from .._arguments import angle_argument, speed_argument
 from ..conventions import DEFAULT_DURATION
 from ..errors import InputError
 from ._distributions import largest_of_n_survival, rayleigh_exceedance, rice_level
@@ -205,8 +206,8 @@ class Statistics:
         raise InputError(f"method must be 'rayleigh' or 'rice', got {method!r}")
 
 
-def short_term(transfer, sea_state, *, ship_heading=0.0, speed=0.0, duration=DEFAULT_DURATION,
-               **options) -> Statistics:
+def short_term(transfer, sea_state, *, ship_heading=None, speed=None, duration=DEFAULT_DURATION,
+               ship_heading_deg=None, speed_kn=None, **options) -> Statistics:
     """Short-term statistics of responses in a sea state.
 
     Parameters
@@ -216,11 +217,13 @@ def short_term(transfer, sea_state, *, ship_heading=0.0, speed=0.0, duration=DEF
     sea_state : SeaState or duck-typed equivalent
         Wave variance per (ω [rad/s], direction [rad]) cell [m²], optionally batched.
     ship_heading : float or array_like
-        Ship heading(s) ψ [rad]; a scalar drops the ``ship_heading`` dim.
+        Ship heading(s) ψ [rad], |ψ| ≤ 2π (default 0); a scalar drops the ``ship_heading`` dim.
     speed : float or array_like
-        Ship speed(s) [m/s]; a scalar drops the ``speed`` dim.
+        Ship speed(s) [m/s], ≥ 0 (default 0); a scalar drops the ``speed`` dim.
     duration : float
         Exposure [s] for extremes (default 10 800 s = 3 h).
+    ship_heading_deg, speed_kn : float or array_like, optional
+        Instead of ``ship_heading`` [deg] and ``speed`` [kn] (one of each pair only).
     **options
         Passed to :func:`response_moments` (``g``, ``water_depth``, ``energy_tolerance``, ``method``).
 
@@ -229,6 +232,8 @@ def short_term(transfer, sea_state, *, ship_heading=0.0, speed=0.0, duration=DEF
     Statistics
         Floats for a single response in a single sea state at a scalar heading and speed.
     """
+    ship_heading = angle_argument("ship_heading", ship_heading, ship_heading_deg, default=0.0)
+    speed = speed_argument("speed", speed, speed_kn, default=0.0)
     moments = response_moments(transfer, sea_state, ship_heading=ship_heading, speed=speed,
                                orders=(0, 1, 2, 4), **options)
     squeeze = [d for d, v in (("ship_heading", ship_heading), ("speed", speed)) if np.ndim(v) == 0]

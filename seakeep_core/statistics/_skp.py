@@ -12,6 +12,7 @@ import warnings
 import numpy as np
 import xarray as xr
 
+from .._arguments import angle_argument, speed_argument
 from ..errors import InputError, SeakeepWarning
 from ._inputs import GridSeaState, angles, transfer_arrays
 from ._kernel import response_moments
@@ -82,7 +83,8 @@ def unit_hs_sea_states(periods, *, spectrum="issc", period_kind="tp", omega, spr
     if spreading is None:
         theta, spread = np.zeros(1), np.ones(1)
     else:
-        theta = np.deg2rad(np.arange(-180.0, 180.0, 10.0)) if direction is None else angles(direction, "direction")
+        theta = (np.deg2rad(np.arange(-180.0, 180.0, 10.0)) if direction is None
+                 else angles(angle_argument("direction", direction), "direction"))
         spread = np.asarray(spreading.density(theta), dtype=float) * _periodic_weights(theta)
         if not spread.sum() > 0:
             raise InputError("spreading has no weight on the direction grid")
@@ -92,9 +94,9 @@ def unit_hs_sea_states(periods, *, spectrum="issc", period_kind="tp", omega, spr
     return sea, periods
 
 
-def rms_per_unit_hs(transfer, periods, *, spectrum="issc", period_kind="tp", heading=np.pi, speed=0.0,
+def rms_per_unit_hs(transfer, periods, *, spectrum="issc", period_kind="tp", heading=None, speed=None,
                     spreading=None, omega=None, direction=None, energy_tolerance=1e-2, registry=None,
-                    **options) -> xr.DataArray:
+                    heading_deg=None, speed_kn=None, **options) -> xr.DataArray:
     """RMS response for unit significant wave height, g(T; V, β), from the moment kernel.
 
     Parameters
@@ -110,9 +112,10 @@ def rms_per_unit_hs(transfer, periods, *, spectrum="issc", period_kind="tp", hea
     period_kind : str
         Keyword that the spectrum takes for the period (``"tp"`` modal, ``"tz"``, ``"t1"``).
     heading : float or array_like
-        Mean wave heading(s) β relative to the ship [rad] (π head seas, 0 following; SKP's μ).
+        Mean wave heading(s) β relative to the ship [rad] (default π head seas, 0 following; SKP's μ);
+        or ``heading_deg`` [deg], not both.
     speed : float or array_like
-        Ship speed(s) [m/s], among the transfer's.
+        Ship speed(s) [m/s], among the transfer's (default 0); or ``speed_kn`` [kn], not both.
     spreading : Spreading, optional
         Directional spreading (object with ``density(relative_direction)`` [1/rad]); ``None`` for
         long-crested seas. Its weights on ``direction`` are normalised to sum to 1.
@@ -134,7 +137,8 @@ def rms_per_unit_hs(transfer, periods, *, spectrum="issc", period_kind="tp", hea
     xarray.DataArray
         g [response units per metre of Hs], dims (``period``, ``heading``, ``speed``[, ``response``]).
     """
-    beta = angles(heading, "heading")
+    beta = angles(angle_argument("heading", heading, heading_deg, default=np.pi), "heading")
+    speed = speed_argument("speed", speed, speed_kn, default=0.0)
     omega = transfer_arrays(transfer).omega if omega is None else omega
     sea, periods = unit_hs_sea_states(periods, spectrum=spectrum, period_kind=period_kind, omega=omega,
                                       spreading=spreading, direction=direction, energy_tolerance=energy_tolerance,

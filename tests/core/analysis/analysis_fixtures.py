@@ -47,6 +47,9 @@ direction_deg = 180.0
 
 [statistics]
 ship_heading_deg = [0.0, 90.0, 180.0, 270.0]
+
+[checks]
+allow_implausible_periods = true  # synthetic 100 m barge of 0.5 m draft: heave 1.9 s, roll 2.8 s
 """
 
 

@@ -15,6 +15,10 @@ def _heave_db(make_db):
                    stiffness=[0, 0, C33, 0, 0, 0], force=[0, 0, F3, 0, 0, 0], displacement_volume=M / 1025.0)
 
 
+#: the synthetic systems are not ships (heave period 1.8 s): no plausibility checks
+NO_CHECKS = {"checks": None}
+
+
 def _lc(**kw):
     return sk.LoadingCondition(**{"mass": M, "cog": (0, 0, 0), "radii_of_gyration": (3, 8, 8), "gmt": 2.0,
                                   "gml": 50.0, **kw})
@@ -24,7 +28,7 @@ def test_heave_rao_equals_mass_spring_damper(make_db):
     """ξ3 = F3 / (−ω²(m + A33) + iωB33 + C33): closed-form forced mass–spring–damper (e.g. Newland 1989 §2);
     relative tolerance 1e-12."""
     db = _heave_db(make_db)
-    rao = sk.solve_motions(db, _lc())
+    rao = sk.solve_motions(db, _lc(), **NO_CHECKS)
     w = rao.omega[:, None]
     expected = F3 / (-w**2 * (M + A33) + 1j * w * B33 + C33)
     assert np.allclose(rao.dof("heave").values[..., 0], expected, rtol=1e-12, atol=0)
@@ -34,7 +38,7 @@ def test_heave_rao_equals_mass_spring_damper(make_db):
 
 def test_natural_periods_match_sqrt_mass_over_stiffness(make_db):
     """Tn = 2π √((m + A)/C) with frequency-independent A (exact to 1e-9)."""
-    rao = sk.solve_motions(_heave_db(make_db), _lc())
+    rao = sk.solve_motions(_heave_db(make_db), _lc(), **NO_CHECKS)
     assert rao.natural_periods["heave"] == pytest.approx(2 * np.pi * np.sqrt((M + A33) / C33), rel=1e-9)
 
 
@@ -47,7 +51,8 @@ def test_roll_peak_height_follows_damping_ratio(make_db, zeta):
     wn = np.sqrt(c44 / (i44 + a44))
     db = make_db(omega=np.sort(np.append(np.linspace(0.2, 3, 40), wn)), added=[1e4, 1e4, A33, a44, 1e6, 1e6],
                  stiffness=[0, 0, C33, 0, 0, 0], force=[0, 0, 0, 1e6, 0, 0], displacement_volume=M / 1025.0)
-    rao = sk.solve_motions(db, _lc(), damping=sk.damping("linear", fraction={"roll": zeta}), omegas=[wn])
+    rao = sk.solve_motions(db, _lc(), damping=sk.damping("linear", fraction={"roll": zeta}), omegas=[wn],
+                           **NO_CHECKS)
     b = 2 * zeta * np.sqrt((i44 + a44) * c44)
     assert abs(rao.dof("roll").values[0, 0, 0]) == pytest.approx(1e6 / (wn * b), rel=1e-9)
 
