@@ -76,9 +76,13 @@ def write_table(result: xr.Dataset, path, *, variables: list[str] | None = None)
     return path
 
 
+#: SI units of seakeep's coordinates, for results whose coordinates lost their attributes
+_COORDINATE_UNITS = {"ship_heading": "rad", "heading": "rad", "speed": "m/s", "omega": "rad/s"}
+
+
 def _shown(ds: xr.Dataset, name: str) -> tuple[str, float]:
     """Column header with its unit, and the scale from the SI value: ship headings in deg, speeds in kn."""
-    units = str(ds[name].attrs.get("units", ""))
+    units = str(ds[name].attrs.get("units", _COORDINATE_UNITS.get(name, "")))
     if name == "period":
         kind = ds["period"].attrs.get("period_kind") or ds.attrs.get("period_kind") or "period"
         return f"{'tp' if kind == 'modal' else kind}_s", 1.0

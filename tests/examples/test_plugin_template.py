@@ -80,6 +80,9 @@ options = { msi_allowable = 0.10 }
 
 [output]
 plots = false
+
+[checks]
+allow_implausible_periods = true  # synthetic 100 m barge of 0.5 m draft: heave 1.9 s
 """
 
 
@@ -160,15 +163,14 @@ def test_seakeep_run_uses_the_template_response_and_pack(installed, tmp_path):
     assert {r["criterion"] for r in rows} == {"deck_vertical_acceleration", "deck_lateral_acceleration", "roll",
                                               "motion_sickness"}
     with open(out / "statistics.csv", newline="") as fh:
-        stats = {(r["ship_heading_deg"], r["speed_kn"]): r for r in csv.DictReader(fh)
-                 if r["response"] == "msi@passenger_deck"}
+        stats = {(r["ship_heading_deg"], r["speed_kn"]): r for r in csv.DictReader(fh)}
     msi_rows = [r for r in rows if r["criterion"] == "motion_sickness"]
-    assert len(msi_rows) == 3 and all(r["allowable_si"] == "0.1" for r in msi_rows)
+    assert len(msi_rows) == 3 and all(r["allowable"] == "0.1" for r in msi_rows)
     for row in msi_rows:
         s = stats[(row["ship_heading_deg"], row["speed_kn"])]
-        rms, tz = float(s["rms"]), float(s["tz_s"])
+        rms, tz = float(s["msi@passenger_deck_rms_g"]) * G, float(s["msi@passenger_deck_tz_s"])
         z = (math.log10(math.sqrt(2 / math.pi) * rms / G) - (-0.819 + 2.32 * math.log10(2 * math.pi / tz) ** 2)) / 0.4
-        assert float(row["statistic_si"]) == pytest.approx(0.5 * (1 + math.erf(z / math.sqrt(2))), abs=1e-4)
+        assert float(row["statistic"]) == pytest.approx(0.5 * (1 + math.erf(z / math.sqrt(2))), abs=1e-4)
     limits = (out / "limiting_hs.csv").read_text(encoding="utf-8")
     assert "motion_sickness" in limits and "deck_vertical_acceleration" in limits
     assert "osv-deck-work" in (out / "summary.md").read_text(encoding="utf-8")

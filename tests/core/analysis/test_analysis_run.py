@@ -17,9 +17,9 @@ def test_run_writes_tables_and_figures(analysis_dir, capsys):
     assert {"summary.md", "raos.csv", "motions.nc", "statistics.csv", "rao_0kn.png", "polar_design.png"} <= names
     with open(out / "statistics.csv", newline="") as fh:
         rows = list(csv.DictReader(fh))
-    assert {r["response"] for r in rows} == {"roll", "acc_z@bow"}
-    assert len(rows) == 2 * 4 * 2  # responses × ship headings × speeds
-    assert all(float(r["rms"]) >= 0 for r in rows)
+    assert {"roll_rms_deg", "roll_tz_s", "acc_z@bow_rms_g", "acc_z@bow_mpe_g"} <= set(rows[0])
+    assert len(rows) == 4 * 2  # ship headings × speeds (one sea state), a column group per response
+    assert all(float(r["roll_rms_deg"]) >= 0 and float(r["acc_z@bow_rms_g"]) >= 0 for r in rows)
     image = mpimg.imread(out / "rao_0kn.png")
     assert image.shape[0] > 300 and image.shape[1] > 600 and np.std(image) > 0.01
     assert not [p for p in analysis_dir.iterdir() if p.name.startswith(".results.partial")]

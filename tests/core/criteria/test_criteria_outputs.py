@@ -70,11 +70,13 @@ def test_csv_and_netcdf_tables(tmp_path, results):
     lim, _, op = results
     path = write_table(lim, tmp_path / "limiting.csv", variables=["limiting_hs", "governing"])
     with path.open() as fh:
-        rows = list(csv.reader(line for line in fh if not line.startswith("#")))
-    assert rows[0] == ["period", "ship_heading", "speed", "limiting_hs", "governing"]
+        rows = list(csv.reader(fh))
+    kind = lim.attrs["period_kind"]
+    assert rows[0] == [f"{kind}_s", "ship_heading_deg", "speed_kn", "limiting_hs_m", "governing"]
     assert len(rows) == 1 + lim["limiting_hs"].size
     first = lim["limiting_hs"].isel(period=0, ship_heading=0, speed=0)
     assert float(rows[1][3]) == pytest.approx(float(first), rel=1e-9)
+    assert float(rows[1][1]) == pytest.approx(np.rad2deg(float(lim["ship_heading"][0])), rel=1e-9)
     assert rows[1][4] == str(lim["governing"].values[0, 0, 0])
     nc = write_table(op, tmp_path / "operability.nc")
     with xr.open_dataset(nc) as back:
