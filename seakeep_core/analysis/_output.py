@@ -108,8 +108,11 @@ def write_motions_netcdf(path: Path, motions) -> Path:
     data = motions.data
     attrs = {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in data.attrs.items()
              if isinstance(v, str | float | int | np.ndarray)}
+    units = data.attrs.get("units", "m/m (translations), rad/m (rotations)")
     ds = data.real.to_dataset(name="rao_re")
     ds["rao_im"] = data.imag
+    ds["rao_re"].attrs = {"units": units, "long_name": "motion RAO, real part"}
+    ds["rao_im"].attrs = {"units": units, "long_name": "motion RAO, imaginary part"}
     ds.attrs.update({k: (np.asarray(v) if isinstance(v, list) else v) for k, v in attrs.items()})
     ds.to_netcdf(path, engine="h5netcdf")
     return path

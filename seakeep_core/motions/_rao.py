@@ -88,8 +88,12 @@ class MotionRAO:
         """Build from a complex array of shape (n_omega, n_heading, n_speed, 6)."""
         data = xr.DataArray(
             np.asarray(values, dtype=complex), dims=("omega", "heading", "speed", "dof"),
-            coords={"omega": np.asarray(omega, float), "heading": np.asarray(heading, float),
-                    "speed": np.atleast_1d(np.asarray(speed, float)), "dof": list(DOFS)},
+            coords={"omega": ("omega", np.asarray(omega, float), {"units": "rad/s", "long_name": "wave frequency"}),
+                    "heading": ("heading", np.asarray(heading, float),
+                                {"units": "rad", "long_name": "wave heading (0 following, π head seas)"}),
+                    "speed": ("speed", np.atleast_1d(np.asarray(speed, float)),
+                              {"units": "m/s", "long_name": "ship speed"}),
+                    "dof": ("dof", list(DOFS), {"long_name": "degree of freedom"})},
             attrs={"units": "m/m (translations), rad/m (rotations)", "long_name": "motion RAO",
                    "reference_point": np.asarray(reference_point, float), "g": float(g),
                    "water_depth": float(water_depth), "rho": float(rho)})

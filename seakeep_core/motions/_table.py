@@ -108,7 +108,9 @@ def solve_motion_table(hydrodb, loading, *, damping, hs, tp, spectrum: str = "jo
                 progress(done, total)
         raos.append(row)
         stds.append(row_std)
-    coords = {"hs": hs, "tp": tp, **{d: rao.data[d].values for d in ("omega", "heading", "speed", "dof")}}
+    coords = {"hs": ("hs", hs, {"units": "m", "long_name": "significant wave height"}),
+              "tp": ("tp", tp, {"units": "s", "long_name": "peak period"}),
+              **{d: rao.data[d] for d in ("omega", "heading", "speed", "dof")}}
     data = xr.DataArray(np.asarray(raos), dims=("hs", "tp", "omega", "heading", "speed", "dof"), coords=coords,
                         attrs=dict(rao.data.attrs))
     roll_std = xr.DataArray(np.asarray(stds), dims=("hs", "tp", "heading", "speed"),

@@ -286,7 +286,8 @@ def _as_dataarray(m, tr, psi, speeds, order, sea_state, batched) -> xr.DataArray
     m = m.transpose(0, 3, 2, 4, 1)
     coords = {"ship_heading": ("ship_heading", psi, {"units": "rad", "long_name": "ship heading"}),
               "speed": ("speed", speeds, {"units": "m/s", "long_name": "ship speed"}),
-              "order": ("order", order.astype(int) if np.all(order == np.round(order)) else order)}
+              "order": ("order", order.astype(int) if np.all(order == np.round(order)) else order,
+                        {"units": "1", "long_name": "moment order n"})}
     if tr.responses is None:
         m, dims = m[0], dims[1:]
     else:

@@ -26,6 +26,14 @@ def _apply(func, *args):
         return float(func(*(np.asarray(a, dtype=float) for a in args)))
 
 
+def _squared(units: str) -> str:
+    """The unit of a variance: ``"rad"`` → ``"rad²"``, ``"m/s²"`` → ``"(m/s²)²"``."""
+    units = str(units or "")
+    if not units or units in ("1", "-"):
+        return "1"
+    return f"{units}²" if units.isalpha() else f"({units})²"
+
+
 def _along(values, dim: str, what: str, low: float, high: float, closed: bool = False):
     """A scalar stays scalar; a sequence becomes a DataArray along ``dim``; range-checked."""
     if isinstance(values, xr.DataArray):
@@ -77,45 +85,57 @@ class Statistics:
         if missing:
             raise InputError(f"moments lack order(s) {missing}; compute orders=(0, 1, 2, 4)")
         picked = [moments.sel(order=n, drop=True) for n in (0, 1, 2, 4)]
-        picked = [float(m) if m.ndim == 0 else m.drop_attrs() for m in picked]
+        u = _squared(moments.attrs.get("response_units", moments.attrs.get("units", "")))
+        units = [u, f"{u}·rad/s", f"{u}·(rad/s)²", f"{u}·(rad/s)⁴"]
+        picked = [float(m) if m.ndim == 0 else m.drop_attrs(deep=False).assign_attrs(
+            units=unit, long_name=f"spectral moment m{n} (encounter frequency)")
+            for m, unit, n in zip(picked, units, (0, 1, 2, 4), strict=True)]
         return cls(*picked, duration=float(duration), attrs=dict(moments.attrs))
+
+    def _labelled(self, value, units: str | None, long_name: str):
+        """Attach CF ``units`` (``None``: the response's) and ``long_name`` to a DataArray result."""
+        if not isinstance(value, xr.DataArray):
+            return value
+        units = str(self.attrs.get("response_units", self.attrs.get("units", "1"))) if units is None else units
+        return value.assign_attrs(units=units or "1", long_name=long_name)
 
     # -- moments-derived quantities -----------------------------------------------------------
     @property
     def rms(self):
         """Root mean square (standard deviation) √m0 [u]."""
-        return _apply(np.sqrt, self.m0)
+        return self._labelled(_apply(np.sqrt, self.m0), None, 'root mean square (standard deviation)')
 
     @property
     def significant(self):
         """Significant amplitude 2√m0 [u] (significant double amplitude is 4√m0)."""
-        return _apply(lambda m0: 2.0 * np.sqrt(m0), self.m0)
+        return self._labelled(_apply(lambda m0: 2.0 * np.sqrt(m0), self.m0), None, 'significant amplitude 2√m0')
 
     @property
     def tz(self):
         """Mean zero-upcrossing period 2π√(m0/m2) [s] (encounter domain)."""
-        return _apply(lambda m0, m2: np.where(m2 > 0, 2 * np.pi * np.sqrt(m0 / m2), np.nan), self.m0, self.m2)
+        return self._labelled(_apply(lambda m0, m2: np.where(m2 > 0, 2 * np.pi * np.sqrt(m0 / m2), np.nan), self.m0, self.m2), 's', 'mean zero-upcrossing period')
 
     @property
     def t1(self):
         """Mean period 2π m0/m1 [s]."""
-        return _apply(lambda m0, m1: np.where(m1 > 0, 2 * np.pi * m0 / m1, np.nan), self.m0, self.m1)
+        return self._labelled(_apply(lambda m0, m1: np.where(m1 > 0, 2 * np.pi * m0 / m1, np.nan), self.m0, self.m1), 's', 'mean period T1')
 
     @property
     def tc(self):
         """Mean period between maxima (crests) 2π√(m2/m4) [s]."""
-        return _apply(lambda m2, m4: np.where(m4 > 0, 2 * np.pi * np.sqrt(m2 / m4), np.nan), self.m2, self.m4)
+        return self._labelled(_apply(lambda m2, m4: np.where(m4 > 0, 2 * np.pi * np.sqrt(m2 / m4), np.nan), self.m2, self.m4), 's', 'mean period between maxima')
 
     @property
     def bandwidth(self):
         """Spectral bandwidth ε = √(1 − m2²/(m0 m4)) [-], in [0, 1]."""
-        return _apply(lambda m0, m2, m4: np.where(m0 * m4 > 0, np.sqrt(np.clip(1 - m2**2 / (m0 * m4), 0, 1)),
-                                                  np.nan), self.m0, self.m2, self.m4)
+        return self._labelled(_apply(lambda m0, m2, m4: np.where(
+            m0 * m4 > 0, np.sqrt(np.clip(1 - m2**2 / (m0 * m4), 0, 1)), np.nan), self.m0, self.m2, self.m4),
+            "1", "spectral bandwidth")
 
     def n_cycles(self, duration: float | None = None):
         """Mean number of zero-upcrossing cycles duration/Tz [-] (``duration`` [s], default own)."""
         duration = self.duration if duration is None else float(duration)
-        return _apply(lambda tz: duration / tz, self.tz)
+        return self._labelled(_apply(lambda tz: duration / tz, self.tz), '1', 'mean number of zero-upcrossing cycles')
 
     # -- extremes --------------------------------------------------------------------------------
     def _log_cycles(self, duration):
@@ -133,8 +153,8 @@ class Statistics:
         Rayleigh amplitudes, N = duration/Tz cycles: the large-N mode of the largest of N amplitudes
         (Ochi 1973; ``reference/criteria.md`` §2.3, §5; seed 000 "MPE").
         """
-        return _apply(lambda m0, n: np.where(m0 > 0, np.sqrt(2 * m0 * np.log(n)), 0.0),
-                      self.m0, self._log_cycles(None))
+        return self._labelled(_apply(lambda m0, n: np.where(m0 > 0, np.sqrt(2 * m0 * np.log(n)), 0.0),
+                                     self.m0, self._log_cycles(None)), None, "most probable maximum")
 
     @property
     def expected_maximum(self):
@@ -145,7 +165,7 @@ class Statistics:
         def f(m0, n):
             root = np.sqrt(2 * np.log(n))
             return np.where(m0 > 0, np.sqrt(m0) * (root + EULER_GAMMA / root), 0.0)
-        return _apply(f, self.m0, self._log_cycles(None))
+        return self._labelled(_apply(f, self.m0, self._log_cycles(None)), None, "expected maximum")
 
     def p_exceed(self, level):
         """Rayleigh probability that an amplitude (one cycle) exceeds ``level`` [u]: exp(−a²/(2 m0)).
@@ -153,18 +173,19 @@ class Statistics:
         ``level`` may be a scalar, a sequence (new dim ``level``) or a DataArray.
         """
         level = _along(level, "level", "level", -np.inf, np.inf)
-        return _apply(lambda m0, a: np.where(m0 > 0, rayleigh_exceedance(a / np.sqrt(m0)), (a < 0) * 1.0),
-                      self.m0, level)
+        return self._labelled(_apply(lambda m0, a: np.where(m0 > 0, rayleigh_exceedance(a / np.sqrt(m0)),
+                                                            (a < 0) * 1.0), self.m0, level),
+                              "1", "probability that an amplitude exceeds the level")
 
     def upcrossing_rate(self, level):
         """Mean rate of upcrossings of ``level`` [u]: exp(−a²/(2 m0))/Tz [1/s] (Rice 1944)."""
         level = _along(level, "level", "level", -np.inf, np.inf)
-        return _apply(lambda m0, tz, a: np.where(m0 > 0, np.exp(-0.5 * a**2 / m0) / tz, 0.0),
-                      self.m0, self.tz, level)
+        return self._labelled(_apply(lambda m0, tz, a: np.where(m0 > 0, np.exp(-0.5 * a**2 / m0) / tz, 0.0),
+                                     self.m0, self.tz, level), "1/s", "mean upcrossing rate of the level")
 
     def events_per_hour(self, probability):
         """Events per hour for a per-cycle probability [-]: P · 3600 / Tz (slamming, deck wetness)."""
-        return _apply(lambda p, tz: np.where(np.isfinite(tz), p * 3600.0 / tz, 0.0), probability, self.tz)
+        return self._labelled(_apply(lambda p, tz: np.where(np.isfinite(tz), p * 3600.0 / tz, 0.0), probability, self.tz), '1/h', 'events per hour')
 
     def quantile_of_maxima(self, p):
         """Level [u] not exceeded by a single maximum with probability ``p``.
@@ -175,7 +196,7 @@ class Statistics:
         """
         p = _along(p, "probability", "p", 0.0, 1.0)
         eps = _apply(lambda e: np.nan_to_num(e, nan=0.0), self.bandwidth)
-        return _apply(lambda m0, e, q: np.sqrt(m0) * rice_level(1.0 - q, e), self.m0, eps, p)
+        return self._labelled(_apply(lambda m0, e, q: np.sqrt(m0) * rice_level(1.0 - q, e), self.m0, eps, p), None, 'level not exceeded by a single maximum with probability p')
 
     def maximum_quantile(self, p, duration: float | None = None, method: str = "rayleigh"):
         """Level [u] that the largest maximum in ``duration`` [s] stays below with probability ``p``.
@@ -195,14 +216,14 @@ class Statistics:
         if not (np.isfinite(duration) and duration > 0):
             raise InputError(f"duration must be a finite number of seconds > 0, got {duration!r}")
         if method == "rayleigh":
-            return _apply(lambda m0, tz, q: np.where(
+            return self._labelled(_apply(lambda m0, tz, q: np.where(
                 m0 > 0, np.sqrt(-2 * m0 * np.log(largest_of_n_survival(q, np.maximum(duration / tz, 1.0)))),
-                0.0), self.m0, self.tz, p)
+                0.0), self.m0, self.tz, p), None, "quantile of the largest maximum")
         if method == "rice":
             eps = _apply(lambda e: np.nan_to_num(e, nan=0.0), self.bandwidth)
-            return _apply(lambda m0, tc, e, q: np.where(
+            return self._labelled(_apply(lambda m0, tc, e, q: np.where(
                 m0 > 0, np.sqrt(m0) * rice_level(largest_of_n_survival(q, np.maximum(duration / tc, 1.0)), e),
-                0.0), self.m0, self.tc, eps, p)
+                0.0), self.m0, self.tc, eps, p), None, "quantile of the largest maximum")
         raise InputError(f"method must be 'rayleigh' or 'rice', got {method!r}")
 
 
