@@ -89,8 +89,10 @@ def transfer_arrays(transfer, g: float | None = None, water_depth: float | None 
         raise InputError(f"transfer omega must be finite, >= 0 rad/s and strictly increasing, got {omega}")
     if (heading.size < 1 or not np.all(np.isfinite(heading)) or np.any(heading < 0)
             or np.any(heading >= 2 * np.pi) or np.any(np.diff(heading) <= 0)):
+        hint = (" (these look like degrees: convert the coordinate with np.deg2rad)"
+                if heading.size and np.nanmax(np.abs(heading)) > 2 * np.pi else "")
         raise InputError("transfer heading must be strictly increasing in [0, 2π) rad, got "
-                         f"{_deg(heading)}")
+                         f"{_deg(heading)}{hint}")
     has_speed = "speed" in transfer.dims
     has_resp = "response" in transfer.dims
     order = [d for d in ("response", "omega", "heading", "speed") if d in transfer.dims]

@@ -103,27 +103,30 @@ class Statistics:
     @property
     def rms(self):
         """Root mean square (standard deviation) √m0 [u]."""
-        return self._labelled(_apply(np.sqrt, self.m0), None, 'root mean square (standard deviation)')
+        return self._labelled(_apply(np.sqrt, self.m0), None, "root mean square (standard deviation)")
 
     @property
     def significant(self):
         """Significant amplitude 2√m0 [u] (significant double amplitude is 4√m0)."""
-        return self._labelled(_apply(lambda m0: 2.0 * np.sqrt(m0), self.m0), None, 'significant amplitude 2√m0')
+        return self._labelled(_apply(lambda m0: 2.0 * np.sqrt(m0), self.m0), None, "significant amplitude 2√m0")
 
     @property
     def tz(self):
         """Mean zero-upcrossing period 2π√(m0/m2) [s] (encounter domain)."""
-        return self._labelled(_apply(lambda m0, m2: np.where(m2 > 0, 2 * np.pi * np.sqrt(m0 / m2), np.nan), self.m0, self.m2), 's', 'mean zero-upcrossing period')
+        return self._labelled(_apply(lambda m0, m2: np.where(m2 > 0, 2 * np.pi * np.sqrt(m0 / m2), np.nan),
+                                     self.m0, self.m2), "s", "mean zero-upcrossing period")
 
     @property
     def t1(self):
         """Mean period 2π m0/m1 [s]."""
-        return self._labelled(_apply(lambda m0, m1: np.where(m1 > 0, 2 * np.pi * m0 / m1, np.nan), self.m0, self.m1), 's', 'mean period T1')
+        return self._labelled(_apply(lambda m0, m1: np.where(m1 > 0, 2 * np.pi * m0 / m1, np.nan),
+                                     self.m0, self.m1), "s", "mean period T1")
 
     @property
     def tc(self):
         """Mean period between maxima (crests) 2π√(m2/m4) [s]."""
-        return self._labelled(_apply(lambda m2, m4: np.where(m4 > 0, 2 * np.pi * np.sqrt(m2 / m4), np.nan), self.m2, self.m4), 's', 'mean period between maxima')
+        return self._labelled(_apply(lambda m2, m4: np.where(m4 > 0, 2 * np.pi * np.sqrt(m2 / m4), np.nan),
+                                     self.m2, self.m4), "s", "mean period between maxima")
 
     @property
     def bandwidth(self):
@@ -135,7 +138,7 @@ class Statistics:
     def n_cycles(self, duration: float | None = None):
         """Mean number of zero-upcrossing cycles duration/Tz [-] (``duration`` [s], default own)."""
         duration = self.duration if duration is None else float(duration)
-        return self._labelled(_apply(lambda tz: duration / tz, self.tz), '1', 'mean number of zero-upcrossing cycles')
+        return self._labelled(_apply(lambda tz: duration / tz, self.tz), "1", "mean number of zero-upcrossing cycles")
 
     # -- extremes --------------------------------------------------------------------------------
     def _log_cycles(self, duration):
@@ -185,7 +188,8 @@ class Statistics:
 
     def events_per_hour(self, probability):
         """Events per hour for a per-cycle probability [-]: P · 3600 / Tz (slamming, deck wetness)."""
-        return self._labelled(_apply(lambda p, tz: np.where(np.isfinite(tz), p * 3600.0 / tz, 0.0), probability, self.tz), '1/h', 'events per hour')
+        return self._labelled(_apply(lambda p, tz: np.where(np.isfinite(tz), p * 3600.0 / tz, 0.0),
+                                     probability, self.tz), "1/h", "events per hour")
 
     def quantile_of_maxima(self, p):
         """Level [u] not exceeded by a single maximum with probability ``p``.
@@ -196,7 +200,8 @@ class Statistics:
         """
         p = _along(p, "probability", "p", 0.0, 1.0)
         eps = _apply(lambda e: np.nan_to_num(e, nan=0.0), self.bandwidth)
-        return self._labelled(_apply(lambda m0, e, q: np.sqrt(m0) * rice_level(1.0 - q, e), self.m0, eps, p), None, 'level not exceeded by a single maximum with probability p')
+        return self._labelled(_apply(lambda m0, e, q: np.sqrt(m0) * rice_level(1.0 - q, e), self.m0, eps, p),
+                              None, "level not exceeded by a single maximum with probability p")
 
     def maximum_quantile(self, p, duration: float | None = None, method: str = "rayleigh"):
         """Level [u] that the largest maximum in ``duration`` [s] stays below with probability ``p``.

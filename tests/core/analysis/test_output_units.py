@@ -61,7 +61,7 @@ def test_every_csv_column_names_its_unit(example_run):
 
 def test_csv_values_match_their_headers(example_run):
     """Rotations in deg and accelerations in g in statistics.csv and raos.csv, coordinates in deg and kn."""
-    analysis, result, out = example_run
+    _, result, out = example_run
     with (out / "statistics.csv").open(newline="", encoding="utf-8") as fh:
         rows = [r for r in csv.DictReader(fh) if r["sea_state"] == "design"]
     stats_roll = result.statistics[("design", "roll")]
