@@ -47,10 +47,9 @@ def _tolerance(value):
 class Finding:
     """One failed check: the quantity, its value, what it implies and how to override it."""
 
-    check: str  # "displacement", "roll_period", "heave_period", "pitch_period", "block_coefficient"
     quantity: str  # the loading-condition field that is probably wrong, e.g. "mass"
     message: str  # what was found and what it implies
-    override: str  # the PhysicalChecks field that relaxes it
+    override: str  # the PhysicalChecks field that relaxes it: displacement_tolerance, roll_period, …
 
 
 @attrs.frozen(kw_only=True)
@@ -103,7 +102,7 @@ class PhysicalChecks:
         if self.displacement_tolerance is not None and db_volume is not None and float(db_volume) > 0:
             ratio = volume / float(db_volume)
             if abs(ratio - 1) > self.displacement_tolerance:
-                out.append(Finding("displacement", given, f"{shown} but the hydro database displaces "
+                out.append(Finding(given, f"{shown} but the hydro database displaces "
                                    f"{float(db_volume):.6g} m³ (ratio {ratio:.4g}, more than "
                                    f"{self.displacement_tolerance:.0%} off{_unit_hint(ratio, given)})",
                                    "displacement_tolerance"))
@@ -112,16 +111,16 @@ class PhysicalChecks:
         cb = None if self.block_coefficient is None else self._block_coefficient(loading, hydrodb, volume)
         if cb is not None and not _inside(cb, self.block_coefficient, slack=0.01):
             lo, hi = self.block_coefficient
-            out.append(Finding("block_coefficient", given, f"{shown}, a block coefficient Cb = ∇/(Lpp·B·T) = "
+            out.append(Finding(given, f"{shown}, a block coefficient Cb = ∇/(Lpp·B·T) = "
                                f"{cb:.3g} with the database's Lpp, B and T, outside the plausible "
                                f"{lo:g}–{hi:g}", "block_coefficient"))
         return out
 
-    def enforce(self, loading, hydrodb, *, where: str = "") -> None:
+    def enforce(self, loading, hydrodb) -> None:
         """Raise :class:`InputError` listing every failed check (API wording; the analysis loader rewords)."""
         found = self.findings(loading, hydrodb)
         if found:
-            lines = [f"{where or loading.name}: the loading condition is physically inconsistent with the hydro "
+            lines = [f"{loading.name}: the loading condition is physically inconsistent with the hydro "
                      "database:"]
             lines += [f"  - LoadingCondition.{f.quantity}: {f.message}; to accept it deliberately pass "
                       f"checks=PhysicalChecks({f.override}=...) (or None to switch this check off)" for f in found]
@@ -144,7 +143,7 @@ class PhysicalChecks:
             t = periods.get(dof, float("nan"))
             if band is None or not np.isfinite(t) or _inside(t, band):
                 continue
-            out.append(Finding(f"{dof}_period", field[dof], f"the undamped {dof} natural period is {t:.3g} s, "
+            out.append(Finding(field[dof], f"the undamped {dof} natural period is {t:.3g} s, "
                                f"outside the plausible {band[0]:g}–{band[1]:g} s for a ship; check "
                                f"{cause[dof]} (a unit slip?)", f"{dof}_period"))
         return out

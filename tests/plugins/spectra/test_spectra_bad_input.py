@@ -35,7 +35,7 @@ def test_other_spectra_reject():
         OchiHubble(hs=2, par=11)
     with pytest.raises(seakeep_core.InputError, match="all six"):
         OchiHubble(hs1=1.0, tp1=10.0)
-    with pytest.raises(seakeep_core.InputError, match=r"unexpected keyword|got an unexpected"):
+    with pytest.raises(seakeep_core.InputError, match=r"jonswap.: unknown parameter .hss. \(did you mean .hs.\?\)"):
         seakeep_core.spectrum("jonswap", hs=1.0, tp=8.0, hss=2.0)
 
 
