@@ -137,3 +137,14 @@ def test_helpers_keep_scalars_scalar():
     np.testing.assert_array_equal(speed_argument("u", None, [0.0, 1.0]), [0.0, KNOT])
     with pytest.raises(sk.InputError, match="give x or x_deg"):
         angle_argument("x")
+
+
+def test_decreasing_headings_reach_the_linearisation_sorted(monohull_db, monohull_loading):
+    """The issue's case: solve_motions(headings=[5.5, 4.7, 3.9]) with Ikeda damping linearised in a long-crested
+    sea used to fail inside the linearisation ("strictly increasing"); now it runs, headings returned sorted."""
+    sea = sk.SeaState.from_components([(sk.spectrum("jonswap", hs=4.0, tp=10.0), 0.0, None)])
+    ikeda = sk.damping("ikeda", bk_length=30.0, bk_breadth=0.27, cm=0.966)
+    rao = sk.solve_motions(monohull_db, monohull_loading, damping=[ikeda], headings=[5.5, 4.7, 3.9], sea_state=sea,
+                           omegas=[0.4, 0.5, 0.6])
+    np.testing.assert_array_equal(rao.heading, [3.9, 4.7, 5.5])
+    assert rao.info["iterations"] >= 1
