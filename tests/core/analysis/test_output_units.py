@@ -28,10 +28,12 @@ PER_ROW_UNITS = {"statistic", "allowable"}
 
 @pytest.fixture(scope="module")
 def example_run(tmp_path_factory):
-    """The monohull example, reduced to 2 speeds and 3 ship headings without plots (same chain, every table)."""
+    """The monohull example, reduced to 2 speeds, 3 ship headings, a long-crested design sea and no plots (same
+    chain, every table; a few seconds)."""
     tmp = tmp_path_factory.mktemp("units")
     text = EXAMPLE.read_text(encoding="utf-8").replace("../vessels/", str(EXAMPLE.parent.parent / "vessels") + "/")
     text = text.replace("speeds_kn = [0.0, 10.0, 15.0]", "speeds_kn = [0.0, 10.0]")
+    text = text.replace('spreading = { name = "cos2s", s = 10 }\n', "")
     start = text.index("ship_heading_deg = [")
     end = text.index("]", text.index("345.0", start)) + 1
     text = text[:start] + "ship_heading_deg = [0.0, 90.0, 180.0]" + text[end:] + "\n[output]\nplots = false\n"
