@@ -222,7 +222,7 @@ def _sea_state(checker: Checker, table: dict, path: str, registry: Registry):
         if comp["spreading"] is not None:
             spreading = build_component(checker, "spreading", "name", comp["spreading"], f"{cpath}.spreading",
                                         registry)
-        components.append((spectrum, float(np.deg2rad(comp["direction_deg"])), spreading))
+        components.append((spectrum, float(np.deg2rad(np.mod(comp["direction_deg"], 360.0))), spreading))
     try:
         return SeaState.from_components(components)
     except SeakeepError as exc:

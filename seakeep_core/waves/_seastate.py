@@ -303,6 +303,9 @@ def _component(item, index: int) -> dict:
     if d.ndim > 1 or not np.all(np.isfinite(d)):
         raise InputError(f"component {index}: mean_direction must be a finite scalar or 1-D array [rad], "
                          f"got {mean_direction!r}")
+    if np.any(np.abs(d) > 2 * np.pi + 1e-9):
+        raise InputError(f"component {index}: mean_direction is in radians, but {mean_direction!r} is beyond 2π: "
+                         "degrees? pass np.deg2rad(...)")
     shape = spectrum.batch_shape
     return {"spectrum": spectrum, "spreading": spreading, "direction": np.mod(np.atleast_1d(d), 2 * np.pi),
             "long": spreading is None or spreading.long_crested, "n": int(np.prod(shape)) if shape else 1,

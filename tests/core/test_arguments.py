@@ -148,3 +148,9 @@ def test_decreasing_headings_reach_the_linearisation_sorted(monohull_db, monohul
                            omegas=[0.4, 0.5, 0.6])
     np.testing.assert_array_equal(rao.heading, [3.9, 4.7, 5.5])
     assert rao.info["iterations"] >= 1
+
+
+def test_sea_state_mean_direction_in_degrees_is_refused():
+    """A component's mean direction of 180 (degrees typed as radians) is refused with the np.deg2rad hint."""
+    with pytest.raises(sk.InputError, match=r"component 0: mean_direction is in radians.*np\.deg2rad"):
+        sk.SeaState.from_components([(sk.spectrum("jonswap", hs=2.0, tp=8.0), 180.0, None)])

@@ -60,8 +60,8 @@ def test_sea_plus_swell_adds_variance_and_keeps_directions():
 def test_long_crested_alone_uses_exact_direction_only():
     """All components long-crested, no grid: the direction grid is exactly their directions."""
     ss = SeaState.from_components([(PiersonMoskowitz(hs=1.0, tp=8.0), 1.0, LongCrested()),
-                                   (PiersonMoskowitz(hs=1.0, tp=12.0), 7.0, None)])
-    np.testing.assert_allclose(ss.direction, np.sort(np.mod([1.0, 7.0], 2 * np.pi)))
+                                   (PiersonMoskowitz(hs=1.0, tp=12.0), -1.5, None)])
+    np.testing.assert_allclose(ss.direction, np.sort(np.mod([1.0, -1.5], 2 * np.pi)))
 
 
 @pytest.mark.parametrize("spreading", [Cosn(n=2), Cosn(n=8), Cos2s(s=10), Cos2s(s=75)])
