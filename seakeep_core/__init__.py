@@ -61,6 +61,11 @@ _EXPORTS: dict[str, str] = {
     "spreading": ".factories",
     "damping": ".factories",
     "criteria_pack": ".factories",
+    # output folders and files that never replace a user's files
+    "output_directory": "._outdir",
+    "output_file": "._outdir",
+    "check_output_file": "._outdir",
+    "is_seakeep_netcdf": "._outdir",
     # errors
     "SeakeepError": ".errors",
     "HydroDBError": ".errors",
@@ -70,7 +75,8 @@ _EXPORTS: dict[str, str] = {
     "ConvergenceError": ".errors",
     "SeakeepWarning": ".errors",
 }
-_SUBMODULES = ("conventions", "criteria", "errors", "plugins", "plotting", "statistics", "testing", "waves")
+_SUBMODULES = ("conventions", "criteria", "errors", "parsing", "plugins", "plotting", "statistics", "testing",
+               "waves")
 
 __all__ = sorted([*_EXPORTS, *_SUBMODULES, "__version__"])
 

@@ -23,7 +23,10 @@ def _parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
     run = sub.add_parser("run", help="run an analysis file and write tables and figures")
     run.add_argument("analysis", type=Path, help="analysis TOML file")
-    run.add_argument("--out", type=Path, default=None, help="output folder (default: ./<analysis name>-results)")
+    run.add_argument("--out", type=Path, default=None,
+                     help="output folder (default: <analysis name>-results beside the analysis file)")
+    run.add_argument("--overwrite", action="store_true",
+                     help="replace the output folder even if it holds files seakeep did not write")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
     val = sub.add_parser("validate", help="check an analysis file without computing anything")
     val.add_argument("analysis", type=Path)
@@ -33,6 +36,8 @@ def _parser() -> argparse.ArgumentParser:
     comp = hsub.add_parser("compute", help="compute a database with Capytaine from a hull file (capytaine extra)")
     comp.add_argument("hull", type=Path, help="hull TOML file")
     comp.add_argument("--out", type=Path, default=None, help="output netCDF file (default from the hull file)")
+    comp.add_argument("--overwrite", action="store_true",
+                      help="replace the output file even if seakeep did not write it")
     comp.add_argument("--quiet", action="store_true")
     info = hsub.add_parser("info", help="summarise a hydro database file")
     info.add_argument("path", type=Path)
@@ -41,12 +46,14 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _cmd_run(args) -> int:
+    from ._outdir import check_output_directory, default_output_dir
     from .analysis import load_analysis, run_analysis
 
+    out = args.out or default_output_dir(args.analysis)
+    check_output_directory(out, overwrite=args.overwrite)  # refuse before loading anything
     analysis = load_analysis(args.analysis)
-    out = args.out or Path.cwd() / f"{args.analysis.stem}-results"
     bar = ProgressBar(enabled=False if args.quiet else None)
-    result = run_analysis(analysis, out, progress=bar)
+    result = run_analysis(analysis, out, progress=bar, overwrite=args.overwrite)
     print(f"seakeep: wrote {len(result.files)} files to {out}")
     for name in result.files:
         print(f"  {name}")
@@ -80,7 +87,8 @@ def _cmd_hydro(args) -> int:
     if args.hydro_command == "compute":
         engine = default_registry().get("hydrodb_engine", "capytaine")
         bar = ProgressBar(enabled=False if args.quiet else None)
-        path = engine.compute(args.hull, args.out, progress=lambda done, total: bar("BEM problems", done, total))
+        path = engine.compute(args.hull, args.out, progress=lambda done, total: bar("BEM problems", done, total),
+                              overwrite=args.overwrite)
         print(f"seakeep: wrote {path}")
         return 0
     if args.hydro_command == "info":

@@ -19,3 +19,14 @@ class Component:
     kind: ClassVar[str] = ""
     name: ClassVar[str] = ""
     description: ClassVar[str] = ""
+
+
+class DataComponent:
+    """Base of components registered as instances (data) rather than classes: criteria packs.
+
+    An instance has a ``name`` (``^[a-z][a-z0-9_-]*$``) and a ``description``; the subclass sets the
+    ClassVar ``kind``. The registry checks only this base, so it never depends on the packages that
+    define the data (``seakeep_core.criteria`` builds :class:`~seakeep_core.CriteriaPack` instances).
+    """
+
+    kind: ClassVar[str] = ""

@@ -106,10 +106,13 @@ def seakeep_criteria_packs():
 
     Returns
     -------
-    list of pathlib.Path, importlib.resources.abc.Traversable or seakeep_core.CriteriaPack
-        TOML pack files (``schema_version``, ``name``, ``version``, ``vessel_types``,
-        ``source`` and ``[[criterion]]`` tables naming a registered criterion ``kind``), or
-        packs already built. Packs are data: a new pack needs no code.
+    list of seakeep_core.CriteriaPack
+        Packs built with ``seakeep_core.load_pack(path, kinds=...)`` from TOML pack files
+        (``schema_version``, ``name``, ``version``, ``vessel_types``, ``source`` and
+        ``[[criterion]]`` tables naming a criterion ``kind``; pass the plugin's own kinds as
+        ``kinds``). Packs are data: a new pack needs no code, only a file and this call. A
+        path is refused: the registry does not parse packs (it does not depend on
+        ``seakeep_core.criteria``).
 
     .. versionadded:: 0.1
     """

@@ -25,7 +25,7 @@ import attrs
 import pluggy
 
 from . import hookspecs
-from .components import NAME_PATTERN, Component
+from .components import NAME_PATTERN, Component, DataComponent
 from .errors import PluginError, PluginWarning
 
 ENTRY_POINT_GROUP = "seakeep"
@@ -41,6 +41,10 @@ HOOK_KINDS: dict[str, str] = {
     "seakeep_criterion_kinds": "criterion_kind",
 }
 KINDS: tuple[str, ...] = tuple(HOOK_KINDS.values())
+#: Kinds whose hooks return instances (:class:`DataComponent`) → what a plugin must return.
+DATA_KINDS: dict[str, str] = {
+    "criteria_pack": "a seakeep_core.CriteriaPack; build pack files with seakeep_core.load_pack(path, kinds=...)",
+}
 
 
 @attrs.frozen
@@ -154,10 +158,10 @@ class Registry:
 
     @staticmethod
     def _make_entry(kind: str, obj: Any, plugin: str, dist: str, version: str) -> Entry:
-        if kind == "criteria_pack":
-            from .criteria import load_pack  # packs are data: parsed on registration
-
-            obj = load_pack(obj)
+        if kind in DATA_KINDS:
+            if not (isinstance(obj, DataComponent) and obj.kind == kind):
+                raise PluginError(f"plugin {plugin!r} returned {obj!r} from its {kind} hook; expected "
+                                  f"{DATA_KINDS[kind]}")
         elif not (isinstance(obj, type) and issubclass(obj, Component)):
             raise PluginError(f"plugin {plugin!r} returned {obj!r} from its {kind} hook; expected a "
                               f"seakeep_core component class")

@@ -22,9 +22,9 @@ import numpy as np
 
 import seakeep_core
 from seakeep_core import HydroDB, HydroDBError, SeakeepWarning
+from seakeep_core.parsing import infer_units
 
 from ._ah1 import AH1, read_ah1
-from ._units import force_factor, infer_units, matrix_factor
 
 #: relative tolerance when merging directions that coincide after wrapping (−180°/180°)
 DUPLICATE_RTOL = 1e-3
@@ -137,8 +137,9 @@ class AqwaEngine(seakeep_core.HydroDBEngine):
         if offset.shape != (3,) or not np.all(np.isfinite(offset)):
             raise HydroDBError(f"{path}: origin must be 3 finite coordinates [m], got {origin!r}")
         gen = ah.general
-        length, mass, how = infer_units(gen["g"], gen["rho"], where=f"{path}, line {gen['line']} (GENERAL)",
-                                        length_unit_m=length_unit_m, mass_unit_kg=mass_unit_kg)
+        units = infer_units(gen["g"], gen["rho"], where=f"{path}, line {gen['line']} (GENERAL)",
+                            length_unit_m=length_unit_m, mass_unit_kg=mass_unit_kg)
+        length, mass, how = units.length_m, units.mass_kg, units.describe()
         omega = ah.omega
         if np.any(omega < 0) or np.any(np.diff(omega) <= 0):
             raise HydroDBError(f"{path}: frequencies must be ≥ 0 rad/s and strictly increasing, got "
@@ -146,7 +147,7 @@ class AqwaEngine(seakeep_core.HydroDBEngine):
         if not gen["depth"] > 0:
             raise HydroDBError(f"{path}, line {gen['line']}: water depth must be > 0, got {gen['depth']:g}")
         headings, inverse = _headings(ah)
-        mfac, ffac = matrix_factor(length, mass), force_factor(length, mass)
+        mfac, ffac = units.matrix_factor(), units.force_factor()
         for block in ("HYDSTIFFNESS", "MASS"):
             if body not in ah.matrices.get(block, {}):
                 raise HydroDBError(f"{path}: no {block} matrix for body {body}")

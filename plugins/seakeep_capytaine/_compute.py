@@ -10,7 +10,6 @@ schema (e^{+iωt}, ship axes with z = 0 at the keel, x = 0 at the aft perpendicu
 
 from __future__ import annotations
 
-import os
 import time
 import warnings
 from collections.abc import Callable
@@ -159,6 +158,9 @@ def compute_hydrodb(spec: HullSpec, *, progress: Callable[[int, int], None] | No
         From :func:`load_hull_file`.
     progress : callable, optional
         Called as ``progress(done, total)`` after each solved BEM problem.
+    overwrite : bool, optional
+        Replace an existing ``out`` even if seakeep did not write it (a seakeep netCDF is always
+        replaced; anything else is refused before computing unless ``overwrite``).
 
     Returns
     -------
@@ -185,7 +187,8 @@ def compute_hydrodb(spec: HullSpec, *, progress: Callable[[int, int], None] | No
     return to_hydrodb(ds, spec, mesh, stiffness, particulars, source=source)
 
 
-def compute_hull_file(hull_file, out=None, *, progress: Callable[[int, int], None] | None = None) -> Path:
+def compute_hull_file(hull_file, out=None, *, progress: Callable[[int, int], None] | None = None,
+                      overwrite: bool = False) -> Path:
     """Compute a hydro database with Capytaine from a hull TOML file and write seakeep netCDF.
 
     Parameters
@@ -196,6 +199,9 @@ def compute_hull_file(hull_file, out=None, *, progress: Callable[[int, int], Non
         Output netCDF file; default ``[output] file`` of the hull file (``<name>.nc`` beside it).
     progress : callable, optional
         Called as ``progress(done, total)`` after each solved BEM problem.
+    overwrite : bool, optional
+        Replace an existing ``out`` even if seakeep did not write it (a seakeep netCDF is always
+        replaced; anything else is refused before computing unless ``overwrite``).
 
     Returns
     -------
@@ -206,6 +212,8 @@ def compute_hull_file(hull_file, out=None, *, progress: Callable[[int, int], Non
     ------
     AnalysisFileError
         The hull file is invalid.
+    InputError
+        ``out`` is a folder, or a file seakeep did not write and ``overwrite`` is false.
     PluginError
         Capytaine is not installed.
     HydroDBError
@@ -213,6 +221,8 @@ def compute_hull_file(hull_file, out=None, *, progress: Callable[[int, int], Non
         reported as a SeakeepWarning, the database written as computed); nothing is written then.
     """
     spec = load_hull_file(hull_file)
+    path = Path(out) if out is not None else spec.output
+    seakeep_core.check_output_file(path, ours=seakeep_core.is_seakeep_netcdf, overwrite=overwrite)
     db = compute_hydrodb(spec, progress=progress)
     hint = ("refine [mesh] panel_size (Capytaine's A and B become symmetric as the panels shrink) or lower "
             "[frequencies] omega_max")
@@ -227,12 +237,6 @@ def compute_hull_file(hull_file, out=None, *, progress: Callable[[int, int], Non
         warnings.warn(f"{exc}. The database is written as computed; to reduce the asymmetry {hint}",
                       SeakeepWarning, stacklevel=2)
         db.validate(symmetry_rtol=np.inf)  # the remaining checks, without repeating the warning
-    path = Path(out) if out is not None else spec.output
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.part")
-    try:
+    with seakeep_core.output_file(path, ours=seakeep_core.is_seakeep_netcdf, overwrite=overwrite) as tmp:
         db.to_netcdf(tmp)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
     return path

@@ -384,7 +384,7 @@ class CapytaineEngine(HydroDBEngine):
                                       where=str(path))
 
     @staticmethod
-    def compute(hull_file, out=None, *, progress=None):
+    def compute(hull_file, out=None, *, progress=None, overwrite=False):
         """Compute a database with Capytaine from a hull TOML file (needs the ``capytaine`` extra).
 
         Parameters
@@ -395,7 +395,9 @@ class CapytaineEngine(HydroDBEngine):
             Where to write the seakeep netCDF.
         progress : callable, optional
             Progress callback passed through to the solver loop.
+        overwrite : bool, optional
+            Replace ``out`` even if seakeep did not write it.
         """
         from ._compute import compute_hull_file
 
-        return compute_hull_file(hull_file, out, progress=progress)
+        return compute_hull_file(hull_file, out, progress=progress, overwrite=overwrite)

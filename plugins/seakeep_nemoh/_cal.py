@@ -15,8 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from seakeep_core import HydroDBError
-
-from ._text import leading_numbers, read_text
+from seakeep_core.parsing import leading_numbers, read_text
 
 _AXES = {1: ("surge", "sway", "heave"), 2: ("roll", "pitch", "yaw")}
 

@@ -15,8 +15,9 @@ from pathlib import Path
 import numpy as np
 
 from seakeep_core import HydroDBError
+from seakeep_core.parsing import read_text
 
-from ._text import find, read_matrix, read_text
+from ._text import find, read_matrix
 
 _NUM = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[EeDd][-+]?\d+)?"
 

@@ -21,8 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from seakeep_core import HydroDBError
-
-from ._text import number, read_text
+from seakeep_core.parsing import number, read_text
 
 _ZONE = re.compile(r'^zone\s+t\s*=\s*"([^"]*)"(?:.*?\bI\s*=\s*(\d+))?', re.IGNORECASE)
 

@@ -1,4 +1,4 @@
-"""Small text helpers for Nemoh files: reading, numbers, 6×6 matrices, case-insensitive paths."""
+"""Nemoh file helpers: 6×6 matrices and case-insensitive paths (text and numbers: ``seakeep_core.parsing``)."""
 
 from __future__ import annotations
 
@@ -8,33 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from seakeep_core import HydroDBError
-
-
-def read_text(path: Path) -> str:
-    """The text of ``path`` (latin-1, so any byte decodes) or a HydroDBError."""
-    try:
-        return Path(path).read_bytes().decode("latin-1")
-    except OSError as exc:
-        raise HydroDBError(f"{path}: cannot read the file ({exc.strerror or exc})") from None
-
-
-def number(token: str) -> float | None:
-    """A float from a (Fortran-style) token, or ``None``."""
-    try:
-        return float(token.replace("D", "E").replace("d", "e"))
-    except ValueError:
-        return None
-
-
-def leading_numbers(text: str) -> list[float]:
-    """The numbers at the start of ``text``, up to the first token that is not one."""
-    values = []
-    for token in text.split():
-        v = number(token)
-        if v is None:
-            break
-        values.append(v)
-    return values
+from seakeep_core.parsing import number, read_text
 
 
 def read_matrix(path: Path) -> np.ndarray:

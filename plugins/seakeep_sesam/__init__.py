@@ -6,10 +6,11 @@ the motion RAOs and :func:`read_gfile` / :func:`gfile_arrays` give every decoded
 forces, viscous damping, mooring stiffness) for other uses. See ``docs/engines/sesam.md``.
 """
 
+from seakeep_core.parsing import UnitSystem, infer_units
+
 from ._assemble import GFileArrays, gfile_arrays
 from ._engine import SesamEngine, WasimEngine, read_motion_rao
 from ._gfile import GFile, ResultCase, read_gfile
-from ._units import UnitSystem, infer_units
 
 __all__ = ["GFile", "GFileArrays", "ResultCase", "SesamEngine", "UnitSystem", "WasimEngine", "gfile_arrays",
            "infer_units", "read_gfile", "read_motion_rao"]

@@ -16,9 +16,9 @@ import attrs
 import numpy as np
 
 from seakeep_core import HydroDBError, SeakeepWarning
+from seakeep_core.parsing import UnitSystem, infer_units
 
 from ._gfile import FREQUENCY_DEPENDENT, MATRIX_TYPES, TIME, GFile
-from ._units import UnitSystem, infer_units
 
 #: relative tolerance when checking that duplicated directions carry the same data
 DUPLICATE_RTOL = 1e-5

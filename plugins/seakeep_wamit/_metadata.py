@@ -17,8 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from seakeep_core import HydroDBError
-
-from ._numeric import number, read_text
+from seakeep_core.parsing import number, read_text
 
 FAMILY = (".1", ".2", ".3", ".3fk", ".3sc", ".4", ".hst", ".out", ".mmx", ".pot", ".frc", ".cfg", ".gdf")
 _NUM = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[EeDd][-+]?\d+)?"

@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from seakeep_core import HydroDBError
+from seakeep_core.parsing import number, read_text
 
 #: Column layouts, for error messages.
 LAYOUTS = {
@@ -65,22 +66,6 @@ class Table:
     def select(self, mask: np.ndarray) -> Table:
         """The rows where ``mask`` is true."""
         return Table(self.path, self.values[mask], self.ncols[mask], self.lines[mask])
-
-
-def read_text(path: Path) -> str:
-    """The text of ``path`` (latin-1, so any byte decodes) or a HydroDBError."""
-    try:
-        return Path(path).read_bytes().decode("latin-1")
-    except OSError as exc:
-        raise HydroDBError(f"{path}: cannot read the file ({exc.strerror or exc})") from None
-
-
-def number(token: str) -> float | None:
-    """A float from a Fortran-style token, or ``None`` when it is not a number."""
-    try:
-        return float(token.replace("D", "E").replace("d", "e"))
-    except ValueError:
-        return None
 
 
 def read_table(path: Path, suffix: str) -> Table:

@@ -2,41 +2,23 @@
 
 from __future__ import annotations
 
-import contextlib
 import csv
-import shutil
-import tempfile
-from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
 
+from .._outdir import output_directory
 from ..conventions import ms_to_knots
 from ..plotting import ROTATIONS
 
 
-@contextlib.contextmanager
-def atomic_directory(target: Path) -> Iterator[Path]:
+def atomic_directory(target: Path, *, overwrite: bool = False, command: str = "seakeep"):
     """Yield a temporary folder beside ``target``; move it into place only if the block succeeds.
 
-    A failing block leaves neither the temporary folder nor a partial ``target``; an existing
-    ``target`` is replaced only after success.
+    Kept for compatibility: the same as :func:`seakeep_core._outdir.output_directory` (an existing
+    ``target`` is replaced only if seakeep wrote it, or with ``overwrite=True``).
     """
-    target = Path(target).resolve()
-    target.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.partial-", dir=target.parent))
-    try:
-        yield tmp
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-    old = None
-    if target.exists():
-        old = target.with_name(f".{target.name}.old-{tmp.name[-8:]}")
-        target.rename(old)
-    tmp.rename(target)
-    if old is not None:
-        shutil.rmtree(old, ignore_errors=True)
+    return output_directory(target, overwrite=overwrite, command=command)
 
 
 def write_csv(path: Path, header: list[str], rows) -> Path:

@@ -2,14 +2,16 @@
 
 from __future__ import annotations
 
+import os
 from collections.abc import Callable
 from pathlib import Path
 
 import attrs
 import numpy as np
 
+from .._outdir import default_output_dir, output_directory
 from ..conventions import STANDARD_GRAVITY, ms_to_knots
-from ._output import atomic_directory, write_csv, write_motions_netcdf, write_rao_table
+from ._output import write_csv, write_motions_netcdf, write_rao_table
 
 Progress = Callable[[str, int, int], None]
 
@@ -29,21 +31,33 @@ def _noop(step: str, done: int, total: int) -> None:
     return None
 
 
-def run_analysis(analysis, out_dir, *, progress: Progress | None = None) -> AnalysisResult:
+def run_analysis(analysis, out_dir=None, *, progress: Progress | None = None,
+                 overwrite: bool = False) -> AnalysisResult:
     """Run ``analysis`` and write its results into ``out_dir`` (atomically).
 
     Parameters
     ----------
     analysis : Analysis
         From :func:`load_analysis`.
-    out_dir : path-like
-        Output folder; replaced only when the run succeeds.
+    out_dir : path-like, optional
+        Output folder; default :func:`default_output_dir` of the analysis file (``<name>-results``
+        beside it). Replaced only when the run succeeds, and only if seakeep wrote it (it holds the
+        marker file ``.seakeep-output``) or ``overwrite`` is true.
     progress : callable, optional
         ``progress(step, done, total)`` called as work advances.
+    overwrite : bool, optional
+        Replace ``out_dir`` even if it holds files seakeep did not write.
+
+    Raises
+    ------
+    InputError
+        ``out_dir`` is a file or a folder seakeep did not write (before anything is computed).
     """
     progress = progress or _noop
     result = AnalysisResult()
-    with atomic_directory(Path(out_dir)) as tmp:
+    out_dir = Path(out_dir) if out_dir is not None else default_output_dir(analysis.file)
+    command = f"seakeep run {_relative(analysis.file, out_dir.resolve().parent)}"
+    with output_directory(out_dir, overwrite=overwrite, command=command) as tmp:
         steps = _steps(analysis)
         for n, (label, step) in enumerate(steps):
             progress(label, n, len(steps))
@@ -51,6 +65,14 @@ def run_analysis(analysis, out_dir, *, progress: Progress | None = None) -> Anal
         progress("done", len(steps), len(steps))
         result.files = sorted(p.name for p in tmp.iterdir())
     return result
+
+
+def _relative(path, start) -> str:
+    """``path`` relative to the folder ``start`` (POSIX separators), or as given on another drive."""
+    try:
+        return Path(os.path.relpath(Path(path).resolve(), Path(start).resolve())).as_posix()
+    except ValueError:  # another drive (Windows)
+        return str(path)
 
 
 def _steps(analysis):
@@ -136,8 +158,11 @@ def _slug(text: str) -> str:
 def _summary(analysis, result, out):
     m = result.motions
     gmt, gml = m.info["gmt_gml"]
+    source = analysis.hydrodb.attr("source_file")
+    if source:
+        source = _relative(source, analysis.file.parent)
     lines = [f"# {analysis.title}", "", f"vessel: {analysis.vessel_name}",
-             f"hydro database: {analysis.hydrodb.attr('source_file')} "
+             f"hydro database: {source} "
              f"(engine {analysis.hydrodb.attr('source_engine')})",
              f"loading condition: {analysis.loading.name}",
              f"  mass = {analysis.loading.ship_mass(analysis.hydrodb.rho):.6g} kg, GMT = {gmt:.4g} m, "

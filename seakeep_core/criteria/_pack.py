@@ -6,11 +6,12 @@ The TOML layout, the value forms and the options are documented in ``_loader.py`
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any
+from typing import Any, ClassVar
 
 import attrs
 
 from .._suggest import did_you_mean
+from ..components import DataComponent
 from ..errors import InputError
 from ._criterion import Criterion
 from ._spec import build_criterion
@@ -27,7 +28,7 @@ BUILTIN_OPTIONS: dict[str, str] = {
 
 
 @attrs.frozen(eq=False)
-class CriteriaPack:
+class CriteriaPack(DataComponent):
     """A named, versioned set of criteria (built by :func:`load_pack`; configure with :meth:`configure`).
 
     Attributes
@@ -50,6 +51,7 @@ class CriteriaPack:
         File the pack was read from.
     """
 
+    kind: ClassVar[str] = "criteria_pack"
     name: str
     version: str
     description: str

@@ -241,7 +241,7 @@ def test_plugin_pack_with_a_foreign_kind_fails_clearly(tmp_path):
     class Plugin:
         @seakeep_core.hookimpl
         def seakeep_criteria_packs(self):
-            return [path]
+            return [seakeep_core.load_pack(path)]
 
     registry = seakeep_core.Registry(autoload=False, plugins=[Plugin()])
     old = set_default_registry(registry)

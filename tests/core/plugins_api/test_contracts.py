@@ -51,8 +51,11 @@ def _core_names_used(tree: ast.AST) -> list[tuple[int, str]]:
 
 
 def test_builtin_plugins_import_only_the_public_api():
-    """Built-in plugins use only names in seakeep_core.__all__ (DESIGN.md §3): no private core modules."""
-    public = set(seakeep_core.__all__)
+    """Built-in plugins use only names in seakeep_core.__all__ (DESIGN.md §3): no private core modules.
+
+    ``from seakeep_core.parsing import number`` counts as the public name ``parsing``: a public submodule.
+    """
+    public = set(seakeep_core.__all__) | {f"seakeep_core.{name}" for name in seakeep_core._SUBMODULES}
     offenders = []
     files = sorted(PLUGINS.rglob("*.py"))
     assert files

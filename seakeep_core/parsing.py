@@ -1,16 +1,56 @@
-"""The consistent unit system of a G-file, inferred from its g and ρ (formats.md §2.4).
+"""Helpers for engines that read solver text files: numbers, text, and the file's unit system.
 
-Sesam programs work in the model's own consistent units (length L, mass M, time s) and state them
-only implicitly through the acceleration of gravity and the water density on WGLOBDEF: g = 9.81
-means metres, ρ = 1.025E-03 with metres means a mass unit of 10⁶ kg (forces in MN).
+Used by the built-in engines (Nemoh, WAMIT, Sesam, AQWA) and open to third-party engines:
+
+* :func:`read_text`, :func:`number`, :func:`leading_numbers`: read a file whatever its bytes and
+  turn Fortran-style tokens (``-0.1D+01``) into floats without raising.
+* :class:`UnitSystem`, :func:`infer_units`: a file written in a consistent (length L, mass M,
+  time s) unit system that states it only through g [L/s²] and ρ [M/L³] (Sesam G-files, AQWA
+  ``.AH1``), and the SI factors of the matrices and forces it holds.
+
+Every problem is a :class:`~seakeep_core.errors.HydroDBError` naming the file (``where``).
 """
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import attrs
 import numpy as np
 
-from seakeep_core import HydroDBError, conventions
+from .conventions import STANDARD_GRAVITY
+from .errors import HydroDBError
+
+__all__ = ["GRAVITY_RTOL", "LENGTH_UNITS", "MASS_UNITS", "ROTATIONAL", "WATER_DENSITY_RANGE", "UnitSystem",
+           "infer_units", "leading_numbers", "number", "read_text"]
+
+
+def read_text(path) -> str:
+    """The text of ``path`` (decoded as latin-1, so any byte decodes) or a HydroDBError naming it."""
+    try:
+        return Path(path).read_bytes().decode("latin-1")
+    except OSError as exc:
+        raise HydroDBError(f"{path}: cannot read the file ({exc.strerror or exc})") from None
+
+
+def number(token: str) -> float | None:
+    """A float from a (Fortran-style, ``D`` exponent allowed) token, or ``None`` when it is not one."""
+    try:
+        return float(token.replace("D", "E").replace("d", "e"))
+    except ValueError:
+        return None
+
+
+def leading_numbers(text: str) -> list[float]:
+    """The numbers at the start of ``text``, up to the first whitespace-separated token that is not one."""
+    values = []
+    for token in text.split():
+        v = number(token)
+        if v is None:
+            break
+        values.append(v)
+    return values
+
 
 #: length unit [m] → name, recognised from g [L/s²]
 LENGTH_UNITS = {1.0: "m", 1e-3: "mm", 0.3048: "ft"}
@@ -26,7 +66,7 @@ ROTATIONAL = np.array([0, 0, 0, 1, 1, 1])
 
 @attrs.frozen
 class UnitSystem:
-    """A consistent (L, M, s) unit system and the SI factors of the quantities in a G-file.
+    """A consistent (L, M, s) unit system and the SI factors of the quantities written in it.
 
     Attributes
     ----------
@@ -60,7 +100,7 @@ class UnitSystem:
         return self.mass_kg * self.length_m ** (ROTATIONAL - 1.0)
 
     def density(self, rho: float) -> float:
-        """Density in kg/m³."""
+        """Density in kg/m³ of ``rho`` given in M/L³."""
         return rho * self.mass_kg / self.length_m**3
 
     def describe(self) -> str:
@@ -72,7 +112,7 @@ class UnitSystem:
 
 def infer_units(g: float, rho: float, *, where: str, length_unit_m: float | None = None,
                 mass_unit_kg: float | None = None) -> UnitSystem:
-    """Find the unit system from the file's gravity and water density.
+    """Find a file's unit system from its gravity and water density.
 
     Parameters
     ----------
@@ -81,7 +121,7 @@ def infer_units(g: float, rho: float, *, where: str, length_unit_m: float | None
     rho : float
         Water density as written in the file [M/L³].
     where : str
-        File and record, for error messages.
+        File and record or line, for error messages.
     length_unit_m, mass_unit_kg : float, optional
         Explicit sizes of the length unit [m] and mass unit [kg]; each is inferred when omitted.
 
@@ -94,7 +134,7 @@ def infer_units(g: float, rho: float, *, where: str, length_unit_m: float | None
     given = length_unit_m is not None or mass_unit_kg is not None
     if length_unit_m is None:
         length_unit_m = next((size for size in LENGTH_UNITS
-                              if abs(g * size / conventions.STANDARD_GRAVITY - 1.0) < GRAVITY_RTOL), None)
+                              if abs(g * size / STANDARD_GRAVITY - 1.0) < GRAVITY_RTOL), None)
         if length_unit_m is None:
             raise HydroDBError(f"{where}: unknown units: gravity g = {g!r} is not 9.81 m/s², 9810 mm/s² or "
                                "32.2 ft/s²; pass length_unit_m= (size of the file's length unit in metres)")

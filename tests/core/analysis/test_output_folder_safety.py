@@ -1,0 +1,166 @@
+"""``seakeep run`` never deletes or replaces a user's files, and reruns are byte-identical (issue 9 §2).
+
+Source of the rules: docs/analysis-file.md "Where a run writes". The runs use the small synthetic
+analysis of ``analysis_fixtures`` (a 100 m barge-like database); no tolerance: files are compared
+byte for byte.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from analysis_fixtures import VALID, write_database
+
+from seakeep_core._outdir import MARKER
+from seakeep_core.analysis import load_analysis, run_analysis
+from seakeep_core.analysis._output import atomic_directory
+from seakeep_core.cli import main
+
+# VALID plus criteria and operability, so that every kind of output (md, csv, png, h5netcdf and
+# netCDF-3 tables) is written.
+FULL = VALID + """
+[[response]]
+kind = "point_acceleration"
+label = "acc_y@bow"
+point = [90.0, 0.0, 8.0]
+axis = "y"
+
+[criteria]
+pack = "skp-heavy-manual-work"
+options = { responses = { "acc_z@work_site" = "acc_z@bow", "acc_y@work_site" = "acc_y@bow" } }
+
+[operability]
+scatter = "iacs-rec34-north-atlantic"
+"""
+
+
+def _run(*args: str) -> int:
+    return main(["run", *map(str, args), "--quiet"])
+
+
+def _tree(folder: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def test_default_folder_is_beside_the_analysis_file_and_marked(analysis_dir, monkeypatch, tmp_path_factory):
+    """Run from another directory: results go to <name>-results beside the file, with the marker."""
+    monkeypatch.chdir(tmp_path_factory.mktemp("elsewhere"))
+    assert _run(analysis_dir / "analysis.toml") == 0
+    out = analysis_dir / "analysis-results"
+    assert (out / "summary.md").is_file()
+    marker = (out / MARKER).read_text(encoding="utf-8")
+    assert "written by seakeep" in marker and "command: seakeep run analysis.toml" in marker
+    assert not list(Path.cwd().iterdir())
+
+
+def test_a_user_folder_is_refused_and_left_intact(analysis_dir, capsys):
+    out = analysis_dir / "mine"
+    out.mkdir()
+    (out / "thesis.docx").write_bytes(b"months of work")
+    assert _run(analysis_dir / "analysis.toml", "--out", out) == 2
+    err = capsys.readouterr().err
+    assert str(out) in err and "--overwrite" in err and "did not write" in err and err.count("\n") == 1
+    assert [p.name for p in out.iterdir()] == ["thesis.docx"]
+    assert (out / "thesis.docx").read_bytes() == b"months of work"
+    assert not [p for p in analysis_dir.iterdir() if ".partial-" in p.name]
+
+
+def test_a_file_in_place_of_the_folder_is_refused(analysis_dir, capsys):
+    out = analysis_dir / "results"
+    out.write_text("not a folder")
+    assert _run(analysis_dir / "analysis.toml", "--out", out) == 2
+    assert "is a file" in capsys.readouterr().err
+    assert out.read_text() == "not a folder"
+
+
+def test_a_seakeep_folder_is_replaced(analysis_dir):
+    out = analysis_dir / "results"
+    assert _run(analysis_dir / "analysis.toml", "--out", out) == 0
+    (out / "stale.csv").write_text("from an older run")  # seakeep's folder: replaced as a whole
+    assert _run(analysis_dir / "analysis.toml", "--out", out) == 0
+    assert not (out / "stale.csv").exists() and (out / "summary.md").is_file()
+    assert sorted(p.name for p in analysis_dir.iterdir()) == ["analysis.toml", "db.nc", "results"]
+
+
+def test_an_empty_folder_is_used(analysis_dir):
+    out = analysis_dir / "empty"
+    out.mkdir()
+    assert _run(analysis_dir / "analysis.toml", "--out", out) == 0
+    assert (out / MARKER).is_file()
+
+
+def test_overwrite_replaces_a_user_folder(analysis_dir):
+    out = analysis_dir / "mine"
+    out.mkdir()
+    (out / "old.txt").write_text("replace me")
+    assert _run(analysis_dir / "analysis.toml", "--out", out, "--overwrite") == 0
+    assert not (out / "old.txt").exists() and (out / MARKER).is_file()
+
+
+def test_the_python_api_refuses_too(analysis_dir):
+    from seakeep_core import InputError
+
+    out = analysis_dir / "mine"
+    out.mkdir()
+    (out / "keep.txt").write_text("x")
+    analysis = load_analysis(analysis_dir / "analysis.toml")
+    with pytest.raises(InputError, match="did not write"):
+        run_analysis(analysis, out)
+    with pytest.raises(InputError, match="did not write"):
+        with atomic_directory(out):
+            pass
+    assert (out / "keep.txt").read_text() == "x"
+    run_analysis(analysis, out, overwrite=True)
+    assert not (out / "keep.txt").exists()
+
+
+def test_a_failure_mid_run_leaves_the_previous_results(analysis_dir, monkeypatch):
+    """A step raising after some files were written: the old folder stays byte for byte, no partial folder."""
+    import seakeep_core.analysis._run as run_module
+
+    out = analysis_dir / "results"
+    assert _run(analysis_dir / "analysis.toml", "--out", out) == 0
+    before = _tree(out)
+
+    def broken_summary(analysis, result, folder):
+        (folder / "summary.md").write_text("half")
+        raise RuntimeError("disk full")
+
+    monkeypatch.setattr(run_module, "_summary", broken_summary)
+    assert _run(analysis_dir / "analysis.toml", "--out", out) == 1
+    assert _tree(out) == before
+    assert sorted(p.name for p in analysis_dir.iterdir()) == ["analysis.toml", "db.nc", "results"]
+
+
+def test_two_analyses_do_not_clobber_each_other(tmp_path):
+    """Two analysis files in two folders, default outputs: each keeps its own results."""
+    for name, hs in (("a", "3.0"), ("b", "5.0")):
+        folder = tmp_path / name
+        folder.mkdir()
+        write_database(folder / "db.nc")
+        (folder / "analysis.toml").write_text(VALID.replace("hs = 3.0", f"hs = {hs}"), encoding="utf-8")
+        assert _run(folder / "analysis.toml") == 0
+    a, b = (tmp_path / n / "analysis-results" / "statistics.csv" for n in "ab")
+    assert a.is_file() and b.is_file() and a.read_bytes() != b.read_bytes()
+
+
+def test_two_runs_give_byte_identical_folders(tmp_path):
+    """Every file (summary, CSV, PNG, netCDF), rerun in the same place and in a copy of the folder."""
+    first = tmp_path / "first"
+    first.mkdir()
+    write_database(first / "db.nc")
+    (first / "analysis.toml").write_text(FULL, encoding="utf-8")
+    assert _run(first / "analysis.toml") == 0
+    results = first / "analysis-results"
+    once = _tree(results)
+    assert {"summary.md", "limiting_hs.nc", "operability.nc", "motions.nc", "rao_0kn.png", MARKER} <= set(once)
+    assert _run(first / "analysis.toml") == 0
+    assert _tree(results) == once
+    second = tmp_path / "elsewhere" / "second"
+    second.mkdir(parents=True)
+    for name in ("db.nc", "analysis.toml"):
+        (second / name).write_bytes((first / name).read_bytes())
+    assert _run(second / "analysis.toml") == 0
+    assert _tree(second / "analysis-results") == once
+    assert str(tmp_path) not in (results / "summary.md").read_text(encoding="utf-8")
