@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from seakeep_core import AnalysisFileError, HydroDB, PluginError, SeakeepWarning
+from seakeep_core import AnalysisFileError, HydroDB, PluginError, SeakeepWarning, is_seakeep_netcdf
 
 pytest.importorskip("capytaine")
 
@@ -217,3 +217,23 @@ def test_out_argument_shallow_water_and_mass_matrix(tmp_path):
     mass, z = 3.28e5, 1.0
     np.testing.assert_allclose(np.diag(m), mass * np.array([1, 1, 1, 9 + z**2, 36 + z**2, 6.5**2]), rtol=1e-12)
     assert m[0, 4] == pytest.approx(mass * z) and m[1, 3] == pytest.approx(-mass * z)
+
+
+def test_out_file_seakeep_did_not_write_is_refused_before_computing(tmp_path, monkeypatch, capsys):
+    """``hydro compute --out`` never replaces a user's file (issue 9 §2): exit 2 at once, file intact;
+    ``--overwrite`` replaces it (a seakeep netCDF is replaced without it: tests/core/test_outdir.py)."""
+    import seakeep_capytaine._compute as compute_module
+
+    from seakeep_core.cli import main
+
+    path = tmp_path / "box.toml"
+    path.write_text(BOX.replace("FREQ", "omega = [0.8]\nzero = false\ninfinite = false").replace("MESH", "lid = false"))
+    user = tmp_path / "user.nc"
+    user.write_bytes(b"someone's database")
+    monkeypatch.setattr(compute_module, "compute_hydrodb", lambda *a, **k: pytest.fail("computed before refusing"))
+    assert main(["hydro", "compute", str(path), "--out", str(user), "--quiet"]) == 2
+    assert "user.nc is an existing file, which seakeep did not write" in capsys.readouterr().err
+    assert user.read_bytes() == b"someone's database"
+    monkeypatch.undo()
+    assert main(["hydro", "compute", str(path), "--out", str(user), "--quiet", "--overwrite"]) == 0
+    assert is_seakeep_netcdf(user) and HydroDB.from_netcdf_dataset(xr.open_dataset(user)).validate()
