@@ -23,8 +23,8 @@ FAST = VALID + """
 plots = false
 netcdf = false
 """
-# VALID at one speed plus criteria and operability, so that every kind of output (md, csv, png,
-# h5netcdf and netCDF-3 tables) is written.
+# VALID at one speed plus criteria, so that every kind of output (md, csv, png, h5netcdf and
+# netCDF-3 tables) is written.
 FULL = VALID.replace("speeds_kn = [0.0, 5.0]", "speeds_kn = [0.0]") + """
 [[response]]
 kind = "point_acceleration"
@@ -35,9 +35,6 @@ axis = "y"
 [criteria]
 pack = "skp-heavy-manual-work"
 options = { responses = { "acc_z@work_site" = "acc_z@bow", "acc_y@work_site" = "acc_y@bow" } }
-
-[operability]
-scatter = "iacs-rec34-north-atlantic"
 """
 
 
@@ -166,8 +163,8 @@ def test_two_runs_give_byte_identical_folders(tmp_path):
     assert _run(tmp_path / "analysis.toml") == 0
     results = tmp_path / "analysis-results"
     once = _tree(results)
-    assert {"summary.md", "statistics.csv", "limiting_hs.nc", "operability.nc", "motions.nc", "rao_0kn.png",
-            "polar_design.png", "operability_vs_heading.png", MARKER} <= set(once)
+    assert {"summary.md", "statistics.csv", "criteria.csv", "limiting_hs.nc", "motions.nc", "rao_0kn.png",
+            "polar_design.png", "limiting_hs_head_0kn.png", MARKER} <= set(once)
     assert _run(tmp_path / "analysis.toml") == 0
     assert _tree(results) == once
     where = str(tmp_path).encode()
