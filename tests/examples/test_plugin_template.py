@@ -7,12 +7,16 @@ The template is copied to a temporary folder before ``pip install`` so that the 
 
 from __future__ import annotations
 
+import contextlib
 import csv
+import importlib
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
+import types
 from importlib import metadata
 from pathlib import Path
 
@@ -174,14 +178,54 @@ def test_seakeep_run_uses_the_template_response_and_pack(installed, tmp_path):
     assert "osv-deck-work" in (out / "summary.md").read_text(encoding="utf-8")
 
 
+def _template_modules() -> list[str]:
+    return [m for m in sys.modules if m == "seakeep_osv" or m.startswith("seakeep_osv.")]
+
+
+@contextlib.contextmanager
+def _only_this_copy(target: Path):
+    """Make ``seakeep_osv`` import from ``target`` in this process, isolated from any other copy.
+
+    A user who followed the template's README has it installed too (``pip install -e``), and this
+    process's default registry may already have imported that copy through its entry point: those
+    modules are set aside while the tested copy is used, then restored.
+    """
+    saved = {name: sys.modules.pop(name) for name in _template_modules()}
+    sys.path.insert(0, str(target))
+    importlib.invalidate_caches()
+    try:
+        yield target
+    finally:
+        sys.path.remove(str(target))
+        for name in _template_modules():
+            del sys.modules[name]
+        sys.modules.update(saved)
+
+
 @pytest.fixture
-def template_importable(installed, monkeypatch):
-    """The installed plugin module importable in this process (removed from sys.modules afterwards)."""
-    _, target = installed
-    monkeypatch.syspath_prepend(str(target))
-    yield target
-    for name in [m for m in sys.modules if m == "seakeep_osv" or m.startswith("seakeep_osv.")]:
-        del sys.modules[name]
+def template_importable(installed):
+    """The copy installed by ``installed``, importable in this process (see ``_only_this_copy``)."""
+    with _only_this_copy(installed[1]) as target:
+        yield target
+
+
+def _osv_registry() -> sk.Registry:
+    ep = metadata.EntryPoint(name="osv", value="seakeep_osv.plugin", group="seakeep")
+    return sk.Registry(autoload=True, entry_points=[ep])
+
+
+def test_an_already_imported_copy_does_not_leak_in(installed, monkeypatch):
+    """Isolation: a ``seakeep_osv`` imported before (as after ``pip install -e examples/plugin_template``, when
+    the default registry loaded its entry point) is set aside while the tested copy is used, and restored."""
+    other = types.ModuleType("seakeep_osv")
+    other.__file__ = "/elsewhere/seakeep_osv/__init__.py"
+    monkeypatch.setitem(sys.modules, "seakeep_osv", other)
+    before = {name: sys.modules[name] for name in _template_modules()}
+    with _only_this_copy(installed[1]) as target:
+        module = _osv_registry().get("response", "msi").__module__
+        assert Path(sys.modules[module].__file__).is_relative_to(target)
+    assert {name: sys.modules[name] for name in _template_modules()} == before
+    assert sys.modules["seakeep_osv"] is other
 
 
 def test_used_from_python_through_an_in_memory_entry_point(template_importable):
@@ -189,8 +233,7 @@ def test_used_from_python_through_an_in_memory_entry_point(template_importable):
 
     Check: the limiting Hs of the MSI criterion, plugged back (m_n = Hs² u_n), gives MSI = 0.10 (1e-9).
     """
-    ep = metadata.EntryPoint(name="osv", value="seakeep_osv.plugin", group="seakeep")
-    registry = sk.Registry(autoload=True, entry_points=[ep])
+    registry = _osv_registry()
     msi_cls = registry.get("response", "msi")
     assert Path(sys.modules["seakeep_osv"].__file__).is_relative_to(template_importable)
     assert registry.get("criterion_kind", "msi").__module__ == "seakeep_osv._criterion"
@@ -224,3 +267,16 @@ def test_template_tests_pass_against_the_installed_copy(installed, tmp_path):
                           capture_output=True, text=True, env=_env(target), cwd=tmp_path, timeout=300)
     assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-2000:]
     assert " passed" in proc.stdout and "skipped" not in proc.stdout
+
+
+def test_the_readme_names_only_files_that_exist():
+    """Every file path the template's README quotes (`...` with a / or a file suffix) exists in the template,
+    or, for paths it says are in the seakeep repository, in this repository."""
+    text = (TEMPLATE / "README.md").read_text(encoding="utf-8")
+    quoted = {q for q in re.findall(r"`([^`\s]+)`", text)
+              if re.search(r"(/|\.(py|toml|md|csv|cfg|txt)$|^\.gitignore$)", q) and not q.startswith(("~", "http"))
+              and "myplugin" not in q  # the README's placeholder for the user's own name
+              and not re.match(r"^[\w.]+\.(__all__|conventions)", q) and "=" not in q}
+    assert quoted  # the pattern finds the file table
+    missing = [q for q in sorted(quoted) if not list(TEMPLATE.glob(q)) and not list(TEMPLATE.parents[1].glob(q))]
+    assert not missing, missing
