@@ -114,3 +114,17 @@ def test_every_builtin_plugin_is_listed_with_its_distribution():
     by_plugin = {e.plugin for e in reg.list()}
     assert {ep.name for ep in eps} <= by_plugin
     assert {e.distribution for e in reg.list()} == {"seakeep"}
+
+
+def test_criteria_packs_are_registered_built_never_parsed_by_the_registry(tmp_path):
+    """The registry does not depend on seakeep_core.criteria: a hook returning a pack path gets a PluginError
+    naming load_pack; a built pack registers under its name."""
+    path = tmp_path / "p.toml"
+    path.write_text('schema_version = 1\nname = "reg-test"\nversion = "1"\ndescription = "d"\nsource = "s"\n'
+                    'vessel_types = ["any"]\n[[criterion]]\nid = "r"\nkind = "rms"\nresponse = "roll"\nunits = "deg"\n'
+                    "allowable = 4.0\n", encoding="utf-8")
+    with pytest.raises(sk.PluginError, match=r"criteria_pack hook; expected a seakeep_core.CriteriaPack.*load_pack"):
+        Registry(autoload=False, plugins=[_module("fake_plugin_path_pack", seakeep_criteria_packs=[path])]).list()
+    pack = sk.load_pack(path)
+    reg = Registry(autoload=False, plugins=[_module("fake_plugin_built_pack", seakeep_criteria_packs=[pack])])
+    assert reg.get("criteria_pack", "reg-test") is pack
