@@ -39,6 +39,18 @@ def default_output_dir(input_file) -> Path:
     return path.with_name(f"{path.stem}-results")
 
 
+def relative_path(path, start) -> str:
+    """``path`` relative to the folder ``start``, with ``/`` separators (as given when on another drive).
+
+    Outputs name input files this way (relative to the analysis file), so that they hold no absolute
+    path and reruns of a copied folder are byte-identical.
+    """
+    try:
+        return Path(os.path.relpath(Path(path).resolve(), Path(start).resolve())).as_posix()
+    except ValueError:  # another drive (Windows)
+        return str(path)
+
+
 def marker_text(command: str) -> str:
     """Contents of the marker file: the seakeep version and the command that wrote the folder."""
     from . import __version__

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._outdir import relative_path
 from ..conventions import ms_to_knots
 from ._output import write_csv
 
@@ -112,8 +113,8 @@ def _scatter(analysis):
     op = analysis.operability or {}
     if op.get("scatter"):
         return ScatterDiagram.builtin(op["scatter"])
-    if op.get("scatter_file"):
-        return ScatterDiagram.from_csv(op["scatter_file"])
+    if op.get("scatter_file"):  # named by its path relative to the analysis file (no absolute path in outputs)
+        return ScatterDiagram.from_csv(op["scatter_file"], name=relative_path(op["scatter_file"], analysis.file.parent))
     return None
 
 

@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import os
 from collections.abc import Callable
 from pathlib import Path
 
 import attrs
 import numpy as np
 
-from .._outdir import default_output_dir, output_directory
+from .._outdir import default_output_dir, output_directory, relative_path
 from ..conventions import STANDARD_GRAVITY, ms_to_knots
 from ._output import write_csv, write_motions_netcdf, write_rao_table
 
@@ -56,7 +55,7 @@ def run_analysis(analysis, out_dir=None, *, progress: Progress | None = None,
     progress = progress or _noop
     result = AnalysisResult()
     out_dir = Path(out_dir) if out_dir is not None else default_output_dir(analysis.file)
-    command = f"seakeep run {_relative(analysis.file, out_dir.resolve().parent)}"
+    command = f"seakeep run {relative_path(analysis.file, out_dir.resolve().parent)}"
     with output_directory(out_dir, overwrite=overwrite, command=command) as tmp:
         steps = _steps(analysis)
         for n, (label, step) in enumerate(steps):
@@ -65,14 +64,6 @@ def run_analysis(analysis, out_dir=None, *, progress: Progress | None = None,
         progress("done", len(steps), len(steps))
         result.files = sorted(p.name for p in tmp.iterdir())
     return result
-
-
-def _relative(path, start) -> str:
-    """``path`` relative to the folder ``start`` (POSIX separators), or as given on another drive."""
-    try:
-        return Path(os.path.relpath(Path(path).resolve(), Path(start).resolve())).as_posix()
-    except ValueError:  # another drive (Windows)
-        return str(path)
 
 
 def _steps(analysis):
@@ -160,7 +151,7 @@ def _summary(analysis, result, out):
     gmt, gml = m.info["gmt_gml"]
     source = analysis.hydrodb.attr("source_file")
     if source:
-        source = _relative(source, analysis.file.parent)
+        source = relative_path(source, analysis.file.parent)
     lines = [f"# {analysis.title}", "", f"vessel: {analysis.vessel_name}",
              f"hydro database: {source} "
              f"(engine {analysis.hydrodb.attr('source_engine')})",

@@ -23,9 +23,8 @@ FAST = VALID + """
 plots = false
 netcdf = false
 """
-# VALID at one speed plus criteria, so that every kind of output (md, csv, png, h5netcdf and
-# netCDF-3 tables) is written.
-FULL = VALID.replace("speeds_kn = [0.0, 5.0]", "speeds_kn = [0.0]") + """
+#: a lateral acceleration and the SKP heavy-manual-work pack, mapped onto the analysis' responses
+CRITERIA = """
 [[response]]
 kind = "point_acceleration"
 label = "acc_y@bow"
@@ -36,6 +35,9 @@ axis = "y"
 pack = "skp-heavy-manual-work"
 options = { responses = { "acc_z@work_site" = "acc_z@bow", "acc_y@work_site" = "acc_y@bow" } }
 """
+# VALID at one speed plus criteria, so that every kind of output (md, csv, png, h5netcdf and
+# netCDF-3 tables) is written.
+FULL = VALID.replace("speeds_kn = [0.0, 5.0]", "speeds_kn = [0.0]") + CRITERIA
 
 
 def _run(*args: str) -> int:
@@ -170,3 +172,17 @@ def test_two_runs_give_byte_identical_folders(tmp_path):
     where = str(tmp_path).encode()
     assert not [name for name, data in once.items() if where in data]
     assert "hydro database: db.nc " in (results / "summary.md").read_text(encoding="utf-8")
+
+
+def test_a_scatter_file_is_named_relative_to_the_analysis_file(analysis_dir):
+    """The area of an ``[operability] scatter_file`` appears as the path relative to the analysis file."""
+    from seakeep_core import ScatterDiagram
+
+    (analysis_dir / "metocean").mkdir()
+    ScatterDiagram.builtin("iacs-rec34-north-atlantic").to_csv(analysis_dir / "metocean" / "site.csv")
+    (analysis_dir / "analysis.toml").write_text(VALID + CRITERIA + '[operability]\nscatter_file = "metocean/site.csv"\n'
+                                                "[output]\nplots = false\nnetcdf = false\n", encoding="utf-8")
+    assert _run(analysis_dir / "analysis.toml") == 0
+    out = _tree(analysis_dir / "analysis-results")
+    assert b"metocean/site.csv" in out["summary.md"] and b"metocean/site.csv" in out["operability.csv"]
+    assert not [name for name, data in out.items() if str(analysis_dir).encode() in data]
