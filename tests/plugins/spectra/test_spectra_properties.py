@@ -16,11 +16,13 @@ gammas = st.floats(1.0, 7.0)
 @settings(max_examples=30, deadline=None)
 @given(hs=hs_values, tp=tp_values, gamma=gammas, factor=st.floats(0.1, 10.0))
 def test_density_scales_with_hs_squared(hs, tp, gamma, factor):
-    """S(ω; k Hs) = k² S(ω; Hs) for fixed Tp and γ (definition of every two-parameter form)."""
+    """S(ω; k Hs) = k² S(ω; Hs) for fixed Tp and γ (definition of every two-parameter form), to 1e-10 relative,
+    and 1e-12 of the peak where the density underflows to denormal numbers far in the low-frequency tail."""
     w = np.linspace(0.05, 4.0, 50)
     for make in (lambda h: Jonswap(hs=h, tp=tp, gamma=gamma), lambda h: PiersonMoskowitz(hs=h, tp=tp),
                  lambda h: Issc(hs=h, tp=tp), lambda h: JonswapIttc(hs=h, tp=tp)):
-        np.testing.assert_allclose(make(factor * hs).density(w), factor**2 * make(hs).density(w), rtol=1e-10)
+        expected = factor**2 * make(hs).density(w)
+        np.testing.assert_allclose(make(factor * hs).density(w), expected, rtol=1e-10, atol=1e-12 * expected.max())
 
 
 @settings(max_examples=30, deadline=None)
