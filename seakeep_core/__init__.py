@@ -55,6 +55,12 @@ _EXPORTS: dict[str, str] = {
     "load_pack": ".criteria",
     "limiting_hs": ".criteria",
     "operability": ".criteria",
+    # long-term extremes and SKP curve fits of model tests
+    "long_term": ".longterm",
+    "iform_extreme": ".longterm",
+    "fit_joint_hs_period": ".longterm",
+    "fit_skp": ".skpfit",
+    "skp_transfer": ".skpfit",
     # factories by plugin name
     "response": ".factories",
     "spectrum": ".factories",
@@ -70,7 +76,8 @@ _EXPORTS: dict[str, str] = {
     "ConvergenceError": ".errors",
     "SeakeepWarning": ".errors",
 }
-_SUBMODULES = ("conventions", "criteria", "errors", "plugins", "plotting", "statistics", "testing", "waves")
+_SUBMODULES = ("conventions", "criteria", "errors", "longterm", "plugins", "plotting", "skpfit", "statistics",
+               "testing", "waves")
 
 __all__ = sorted([*_EXPORTS, *_SUBMODULES, "__version__"])
 
