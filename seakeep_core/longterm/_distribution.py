@@ -30,12 +30,12 @@ import xarray as xr
 from ..criteria import ScatterDiagram
 from ..criteria._operability import _weights
 from ..errors import InputError
-from ..statistics._distributions import rice_survival
+from ..statistics._distributions import rice_pdf, rice_survival
 from ._moments import check_moments, moments_at, response_units
 
 #: seconds per (Julian) year
 YEAR = 365.25 * 86400.0
-_BISECTION_STEPS = 100
+_ITERATIONS = 200
 #: largest (response · cell · group · level) block evaluated at once
 _BLOCK = 1 << 22
 
@@ -79,24 +79,30 @@ class LongTermDistribution:
     attrs: dict = attrs.field(factory=dict)
 
     # -- the distribution ------------------------------------------------------------------------
-    def _survival(self, eta: np.ndarray, eps: np.ndarray) -> np.ndarray:
-        if self.method == "rayleigh":
-            return np.where(eta > 0, np.exp(-0.5 * np.square(np.maximum(eta, 0.0))), 1.0)
-        return rice_survival(eta, eps)
-
-    def _rate_of(self, x: np.ndarray) -> np.ndarray:
-        """ν(x) [1/s] for levels x of shape (n_response, n_group, n_level)."""
+    def _rate_of(self, x: np.ndarray, slope: bool = False):
+        """ν(x) [1/s] (and dν/dx with ``slope``) for levels x of shape (n_response, n_group, n_level)."""
         n_r, n_k, n_g = self.sigma.shape
-        out = np.empty(x.shape)
+        out, d_out = np.empty(x.shape), np.empty(x.shape)
         per = max(1, _BLOCK // max(1, n_k * n_g * x.shape[-1]))
         for start in range(0, n_r, per):
             s = slice(start, start + per)
             sig = self.sigma[s][..., None]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                eta = np.where(sig > 0, x[s][:, None] / sig, np.where(x[s][:, None] > 0, np.inf, -np.inf))
-            q = self._survival(eta, self.eps[s][..., None])
-            out[s] = np.einsum("kg,rkgl->rgl", self.weight, self.rate[s][..., None] * q)
-        return out
+            xs = x[s][:, None]
+            with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+                eta = np.where(sig > 0, xs / sig, np.where(xs > 0, np.inf, -np.inf))
+                if self.method == "rayleigh":
+                    q = np.where(eta > 0, np.exp(-0.5 * np.square(np.maximum(eta, 0.0))), 1.0)
+                    dq = np.where(eta > 0, -eta * q, 0.0)
+                else:
+                    eps = self.eps[s][..., None]
+                    q = rice_survival(eta, eps)
+                    dq = -rice_pdf(eta, eps) if slope else None
+            wr = self.weight[None, :, :, None] * self.rate[s][..., None]
+            out[s] = np.einsum("rkgl,rkgl->rgl", wr, q)
+            if slope:
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    d_out[s] = np.einsum("rkgl,rkgl->rgl", wr, np.where(sig > 0, dq / sig, 0.0))
+        return (out, d_out) if slope else out
 
     @property
     def cycle_rate(self) -> xr.DataArray:
@@ -140,20 +146,36 @@ class LongTermDistribution:
         lo = np.zeros_like(hi)
         if self.method == "rice":  # maxima may be negative; the n-year level is far above zero anyway
             lo -= 10.0 * sig_max
-        log_target = np.log(target)[None, None, :]
-        for _ in range(_BISECTION_STEPS):
-            mid = 0.5 * (lo + hi)
-            with np.errstate(divide="ignore"):
-                above = np.log(self._rate_of(mid)) > log_target
-            lo, hi = np.where(above, mid, lo), np.where(above, hi, mid)
-            if np.all(hi - lo <= 1e-12 * np.maximum(sig_max, 1e-300)):
+        log_target = np.broadcast_to(np.log(target)[None, None, :], hi.shape)
+        x = 0.5 * (lo + hi)
+        for _ in range(_ITERATIONS):  # Newton on ln ν(x) − ln(1/T), kept inside a shrinking bracket
+            rate, d_rate = self._rate_of(x, slope=True)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                f = np.log(rate) - log_target
+                step = f * rate / d_rate
+            lo, hi = np.where(f > 0, x, lo), np.where(f > 0, hi, x)
+            new = x - step
+            bad = ~np.isfinite(new) | (new < lo) | (new > hi)
+            new = np.where(bad, 0.5 * (lo + hi), new)
+            done = np.abs(new - x) <= 1e-12 * np.maximum(sig_max, 1e-300)
+            x = new
+            if np.all(done):
                 break
+        lo = hi = x
         value = np.where(total[..., None] > 0, 0.5 * (lo + hi), 0.0)
         extra = [("years", np.atleast_1d(np.asarray(years, dtype=float)))]
         out = self._wrap(value, extra, {"long_name": "n-year extreme response (one expected exceedance)",
                                         "method": self.method})
         out["years"].attrs.update(units="year", long_name="exposure")
         return out if np.ndim(years) else out.squeeze("years", drop=True)
+
+    def to_dataset(self, years) -> xr.Dataset:
+        """Table of n-year values: ``extreme`` (over ``years``), the ``units`` of each response as text
+        (responses differ in units, so CSV rows carry them) and ``cycle_rate`` [1/s]; for :func:`write_table`."""
+        extreme = self.extreme(np.atleast_1d(np.asarray(years, dtype=float)))
+        extreme = extreme.drop_vars("units").assign_attrs(units="see the units variable")
+        return xr.Dataset({"extreme": extreme, "cycle_rate": self.cycle_rate.drop_vars("units"),
+                           "units": ("response", np.asarray(self.units, dtype=str))}, attrs=dict(self.attrs))
 
     # -- helpers -------------------------------------------------------------------------------------
     @staticmethod

@@ -22,7 +22,7 @@ def _label(dist: LongTermDistribution, g: int) -> str:
     parts = []
     for d, i in zip(dist.group_dims, index, strict=True):
         v = float(dist.group_coords[d][i])
-        parts.append(f"heading {np.rad2deg(v):.0f}°" if d == "ship_heading" else f"{v / KNOT:.1f} kn")
+        parts.append(f"ship heading {np.rad2deg(v):.0f}°" if d == "ship_heading" else f"{v / KNOT:.1f} kn")
     return ", ".join(parts)
 
 
@@ -65,21 +65,21 @@ def plot_long_term(dist: LongTermDistribution, path, *, years=(1.0, 20.0, 100.0)
         levels = np.linspace(0.0, top if top > 0 else 1.0, 200)
         q = dist.exceedance_probability(levels).values.reshape(n_r, n_g, levels.size)[r]
         groups = range(n_g) if n_g <= MAX_CURVES else [int(np.argmax(extremes[r, :, -1]))]
-        for g in groups:
+        for g in [g for g in groups if extremes[r, g, -1] > 1e-6 * extremes[r, :, -1].max()]:  # unexcited: no curve
             line, = ax.semilogy(levels, np.where(q[g] > 0, q[g], np.nan), label=_label(dist, g))
             with np.errstate(divide="ignore"):
                 q_n = 1.0 / (total[r, g] * years * YEAR)
             ax.plot(extremes[r, g], q_n, "o", color=line.get_color(), ms=4)
         for y, qn in zip(years, 1.0 / (total[r].max() * years * YEAR), strict=True):
             ax.axhline(qn, color="0.6", lw=0.6, ls=":")
-            ax.annotate(f"{y:g} y", (0.02, qn), xycoords=("axes fraction", "data"), fontsize=7, color="0.35",
-                        va="bottom")
+            ax.annotate(f"{y:g} y", (0.98, qn), xycoords=("axes fraction", "data"), fontsize=7, color="0.35",
+                        va="bottom", ha="right")
         unit = dist.units[r] or "-"
         ax.set_xlabel(f"{dist.responses[r]} level [{unit}]")
         ax.set_ylabel("P(maximum > level) per cycle [-]")
         ax.set_ylim(bottom=0.3 / (total[r].max() * years.max() * YEAR), top=1.5)
         ax.grid(True, which="both", lw=0.3, alpha=0.6)
-        if r == 0:
+        if r == 0 and ax.lines:
             ax.legend(fontsize=7, loc="upper right")
     for ax in axes[n_r:]:
         ax.set_visible(False)
