@@ -27,6 +27,7 @@ _EXPORTS: dict[str, str] = {
     "build_dataset": ".hydrodb",
     "open_hydrodb": ".hydrodb",
     "concat_drafts": ".hydrodb._interp",
+    "concat_conditions": ".hydrodb",
     # motions
     "LoadingCondition": ".motions",
     "MotionRAO": ".motions",

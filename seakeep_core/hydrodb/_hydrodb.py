@@ -9,7 +9,7 @@ import numpy as np
 import xarray as xr
 
 from ..errors import HydroDBError, SeakeepWarning
-from ._schema import DRAFT_DIM, REQUIRED, SCHEMA_VERSION, VARIABLES, allowed_dims
+from ._schema import CONDITION_DIMS, DRAFT_DIM, REQUIRED, SCHEMA_VERSION, VARIABLES, allowed_dims
 
 SYMMETRY_RTOL = 0.05  # real BEM files show a few % at high frequency (AQWA cylinder: 4.4 %)
 
@@ -66,7 +66,11 @@ class HydroDB:
 
     @property
     def water_depth(self) -> float:
-        """Water depth [m] (inf for deep water)."""
+        """Water depth [m] (inf for deep water); a database over several depths must be interpolated first."""
+        if "water_depth" in self.dataset.dims:
+            raise HydroDBError(f"{self.dataset.attrs.get('source_file', '<in memory>')}: the database spans water "
+                               f"depths {self.dataset['water_depth'].values.tolist()} m; pick one with "
+                               "interp(water_depth=...)")
         return float(self.dataset.attrs["water_depth"])
 
     @property
@@ -101,7 +105,7 @@ class HydroDB:
         for name, var in ds.data_vars.items():
             if name in VARIABLES and tuple(var.dims) not in allowed_dims(name):
                 raise HydroDBError(f"{where}: variable {name!r} has dims {var.dims}, expected "
-                                   f"{VARIABLES[name][0]} (optionally preceded by {DRAFT_DIM!r})")
+                                   f"{VARIABLES[name][0]} (optionally preceded by {CONDITION_DIMS} in that order)")
             values = var.values
             if np.issubdtype(values.dtype, np.number) and not np.all(np.isfinite(values)):
                 bad = np.argwhere(~np.isfinite(values))[0]
@@ -109,6 +113,8 @@ class HydroDB:
                          if d in ds.coords}
                 raise HydroDBError(f"{where}: variable {name!r} has a non-finite value at {index}")
         for attr in ("rho", "g", "water_depth"):
+            if attr == "water_depth" and attr in ds.dims:
+                continue
             if attr not in ds.attrs or not float(ds.attrs[attr]) > 0:
                 raise HydroDBError(f"{where}: attribute {attr!r} must be > 0, got {ds.attrs.get(attr)!r}")
         omega = ds["omega"].values
@@ -124,6 +130,16 @@ class HydroDB:
             if DRAFT_DIM in ds.attrs:
                 raise HydroDBError(f"{where}: both a draft dimension and a scalar draft attribute "
                                    f"({ds.attrs[DRAFT_DIM]!r}); keep only the dimension")
+        for dim in CONDITION_DIMS[1:]:
+            if dim in ds.dims:
+                values = ds[dim].values
+                if not np.all(np.isfinite(values)) or np.any(np.diff(values) <= 0) or (
+                        dim == "water_depth" and np.any(values <= 0)):
+                    raise HydroDBError(f"{where}: {dim} must be finite{', > 0 m' if dim == 'water_depth' else ''} "
+                                       f"and strictly increasing, got {values.tolist()}")
+                if dim in ds.attrs:
+                    raise HydroDBError(f"{where}: both a {dim} dimension and a scalar {dim} attribute "
+                                       f"({ds.attrs[dim]!r}); keep only the dimension")
         heading = ds["heading"].values
         if np.any(np.diff(heading) <= 0) or np.any(heading < 0) or np.any(heading >= 2 * np.pi + 1e-9):
             raise HydroDBError(f"{where}: heading must be strictly increasing within [0, 2π) rad, got "
@@ -207,21 +223,22 @@ class HydroDB:
         return cls(ds)
 
     # -- derived databases ---------------------------------------------------------------------
-    def interp(self, *, omega=None, heading=None, speed=None, draft=None,
+    def interp(self, *, omega=None, heading=None, speed=None, draft=None, trim=None, water_depth=None,
                extrapolate: bool = False) -> HydroDB:
         """Interpolate onto new frequencies [rad/s], headings [rad], speeds [m/s] or a draft [m].
 
         A and B are linear in ω; excitation is interpolated through its real and imaginary parts
         (never amplitude/phase); headings are periodic over 2π, and a database covering only
         0–π is first expanded with port/starboard symmetry. A ``draft`` dimension is interpolated
-        linearly; a scalar ``draft`` attribute only accepts that draft. Values outside the database
+        linearly; a scalar ``draft`` attribute only accepts that draft; ``trim`` [m] and ``water_depth`` [m]
+        likewise (:func:`seakeep_core.hydrodb._conditions.at_conditions`). Values outside the database
         raise :class:`HydroDBError` unless ``extrapolate=True`` (constant extension). See
         :func:`seakeep_core.hydrodb._interp.interpolate` and ``docs/hydrodb.md`` §3.
         """
         from ._interp import interpolate
 
-        return interpolate(self, omega=omega, heading=heading, speed=speed, draft=draft,
-                           extrapolate=extrapolate)
+        return interpolate(self, omega=omega, heading=heading, speed=speed, draft=draft, trim=trim,
+                           water_depth=water_depth, extrapolate=extrapolate)
 
     def expand_headings(self) -> HydroDB:
         """Expand a 0–π database to 0–2π using port/starboard symmetry (sway, roll, yaw change sign)."""

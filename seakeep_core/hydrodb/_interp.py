@@ -25,6 +25,7 @@ import xarray as xr
 
 from ..conventions import ANTISYMMETRIC_DOFS
 from ..errors import HydroDBError, InputError, SeakeepWarning
+from ._conditions import at_conditions, hull_variables_to_attributes
 from ._hydrodb import HydroDB
 from ._schema import DRAFT_COORDINATE, DRAFT_DIM, HULL_ATTRIBUTES
 
@@ -151,10 +152,7 @@ def _at_draft(ds: xr.Dataset, draft, extrapolate: bool) -> xr.Dataset:
         if np.ndim(draft) == 0:
             out = out.isel({DRAFT_DIM: 0}, drop=True)
             out.attrs[DRAFT_DIM] = float(target[0])
-            for name in [n for n in out.data_vars if n in HULL_ATTRIBUTES]:
-                value = out[name].values
-                out.attrs[name] = float(value) if value.ndim == 0 else value
-                out = out.drop_vars(name)
+            out = hull_variables_to_attributes(out)
         return out
     if DRAFT_DIM in ds.attrs:
         have = float(ds.attrs[DRAFT_DIM])
@@ -334,7 +332,7 @@ def expand_symmetric_headings(db: HydroDB, *, rtol: float = MIRROR_RTOL) -> Hydr
 
 
 # -- entry point ------------------------------------------------------------------------------------
-def interpolate(db: HydroDB, *, omega=None, heading=None, speed=None, draft=None,
+def interpolate(db: HydroDB, *, omega=None, heading=None, speed=None, draft=None, trim=None, water_depth=None,
                 extrapolate: bool = False) -> HydroDB:
     """Interpolate a database onto new frequencies, headings, speeds or a draft.
 
@@ -352,6 +350,9 @@ def interpolate(db: HydroDB, *, omega=None, heading=None, speed=None, draft=None
         Draft [m]: interpolated along a ``draft`` dimension (a scalar removes the dimension and
         sets the ``draft`` attribute); for a single-draft database, checked against its ``draft``
         attribute.
+    trim, water_depth : float or array_like, optional
+        Trim by the stern [m] and water depth [m], as for ``draft`` (see :func:`at_conditions`; a value
+        outside the computed set raises naming the nearest computed one).
     extrapolate : bool
         Hold end values constant outside the data (and bridge heading gaps periodically)
         instead of raising.
@@ -367,7 +368,7 @@ def interpolate(db: HydroDB, *, omega=None, heading=None, speed=None, draft=None
         Naming the axis, the requested and the available range, when a request lies outside the
         data and ``extrapolate`` is false, or a draft the database does not cover.
     """
-    ds = db.dataset
+    ds = at_conditions(db, trim=trim, water_depth=water_depth, extrapolate=extrapolate).dataset
     if draft is not None:
         ds = _at_draft(ds, draft, extrapolate)
     for dim, values in (("speed", speed), ("omega", omega)):

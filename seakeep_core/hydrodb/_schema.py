@@ -8,6 +8,8 @@ complex amplitudes in the e^{+iωt} convention (DESIGN.md §2).
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import xarray as xr
 
@@ -50,14 +52,23 @@ HULL_ATTRIBUTES = ("lpp", "beam", "draft", "displacement_volume", "waterplane_ar
 #: with draft may then be stored as variables with a leading ``draft`` dimension.
 DRAFT_DIM = "draft"
 DRAFT_COORDINATE = ("m", "loading draft (keel to waterline) of each set of coefficients")
+#: Optional leading condition dimensions, in this order (any subset): draft [m], trim by the stern
+#: (draft aft − draft forward) [m] and water depth [m]; each replaces the scalar attribute of that name.
+CONDITION_DIMS = (DRAFT_DIM, "trim", "water_depth")
+CONDITION_COORDINATES: dict[str, tuple[str, str]] = {
+    DRAFT_DIM: DRAFT_COORDINATE,
+    "trim": ("m", "trim by the stern (draft aft - draft forward) of each set of coefficients"),
+    "water_depth": ("m", "water depth of each set of coefficients"),
+}
 #: Version of the on-disk layout written by :meth:`HydroDB.to_netcdf` (global attribute ``seakeep_schema``).
 SCHEMA_VERSION = 1
 
 
-def allowed_dims(name: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
-    """The dims a schema variable may have: its own, or the same with a leading ``draft``."""
+def allowed_dims(name: str) -> tuple[tuple[str, ...], ...]:
+    """The dims a schema variable may have: its own, preceded by any subset of :data:`CONDITION_DIMS` in order."""
     dims = VARIABLES[name][0]
-    return dims, (DRAFT_DIM, *dims)
+    subsets = [c for n in range(len(CONDITION_DIMS) + 1) for c in itertools.combinations(CONDITION_DIMS, n)]
+    return tuple((*lead, *dims) for lead in subsets)
 
 
 def build_dataset(*, omega, heading, added_mass, radiation_damping, excitation, hydrostatic_stiffness,
