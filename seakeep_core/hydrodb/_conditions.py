@@ -196,11 +196,12 @@ def concat_conditions(databases, dims=("draft", "trim")) -> HydroDB:
     if len(index) != len(keys):
         dup = next(k for k in keys if keys.count(k) > 1)
         raise HydroDBError(f"concat_conditions: two databases share the condition "
-                           f"{dict(zip(dims, dup, strict=True))} (m)")
+                           f"{ {d: float(v) for d, v in zip(dims, dup, strict=True)} } (m)")
     missing = [c for c in itertools.product(*axes) if c not in index]
     if missing:
         raise HydroDBError(f"concat_conditions: the conditions do not form a full {' x '.join(dims)} grid; missing "
-                           f"{dict(zip(dims, missing[0], strict=True))} (m) and {len(missing) - 1} more")
+                           f"{ {d: float(v) for d, v in zip(dims, missing[0], strict=True)} } (m)"
+                           + (f" and {len(missing) - 1} more" if len(missing) > 1 else ""))
     first = dbs[0].dataset
     shared = ("rho", "g", "reference_point") + (() if "water_depth" in dims else ("water_depth",))
     for db in dbs:
@@ -220,7 +221,7 @@ def concat_conditions(databases, dims=("draft", "trim")) -> HydroDB:
     for combo in itertools.product(*(range(a.size) for a in axes)):
         grid[combo] = dbs[index[tuple(a[i] for a, i in zip(axes, combo, strict=True))]].dataset.drop_attrs(deep=False)
     stacked = xr.combine_nested(grid.tolist(), concat_dim=list(dims), data_vars="all", coords="minimal",
-                                join="exact", combine_attrs="drop")
+                                join="exact", combine_attrs="override")
     for d, a in zip(dims, axes, strict=True):
         units, long_name = CONDITION_COORDINATES[d]
         stacked = stacked.assign_coords({d: (d, a, {"units": units, "long_name": long_name})})
