@@ -150,7 +150,8 @@ def to_hydrodb(ds, spec: HullSpec, mesh: HullMesh, stiffness: np.ndarray, partic
     return db
 
 
-def compute_hydrodb(spec: HullSpec, *, progress: Callable[[int, int], None] | None = None) -> HydroDB:
+def compute_hydrodb(spec: HullSpec, *, progress: Callable[[int, int], None] | None = None,
+                    mesh: HullMesh | None = None) -> HydroDB:
     """Mesh and solve a validated hull description with Capytaine; the HydroDB is not validated.
 
     Parameters
@@ -159,6 +160,8 @@ def compute_hydrodb(spec: HullSpec, *, progress: Callable[[int, int], None] | No
         From :func:`load_hull_file`.
     progress : callable, optional
         Called as ``progress(done, total)`` after each solved BEM problem.
+    mesh : HullMesh, optional
+        A mesh of this condition (e.g. trimmed, :mod:`seakeep_capytaine._trim`); default the hull file's.
 
     Returns
     -------
@@ -167,7 +170,7 @@ def compute_hydrodb(spec: HullSpec, *, progress: Callable[[int, int], None] | No
     """
     cpt = _capytaine()
     start = time.perf_counter()
-    mesh = build_hull_mesh(spec)
+    mesh = build_hull_mesh(spec) if mesh is None else mesh
     body = _body(cpt, spec, mesh)
     shortest = 2 * np.pi * spec.g / float(np.max(spec.omega)) ** 2
     if shortest < body.minimal_computable_wavelength:
@@ -213,7 +216,12 @@ def compute_hull_file(hull_file, out=None, *, progress: Callable[[int, int], Non
         reported as a SeakeepWarning, the database written as computed); nothing is written then.
     """
     spec = load_hull_file(hull_file)
-    db = compute_hydrodb(spec, progress=progress)
+    if spec.condition_drafts:  # a [conditions] draft × trim set (docs/hydro-compute.md)
+        from ._trim import compute_conditions
+
+        db = compute_conditions(spec, progress=progress)
+    else:
+        db = compute_hydrodb(spec, progress=progress)
     hint = ("refine [mesh] panel_size (Capytaine's A and B become symmetric as the panels shrink) or lower "
             "[frequencies] omega_max")
     if not spec.mesh.lid:

@@ -29,6 +29,7 @@ _KEYS: dict[str, dict[str, tuple[str, ...]]] = {
     "headings": {"": ("heading_deg", "step_deg", "range_deg")},
     "body": {"": ("reference_point", "cog", "mass", "radii_of_gyration")},
     "output": {"": ("file",)},
+    "conditions": {"": ("draft", "trim")},
 }
 
 
@@ -101,6 +102,9 @@ class HullSpec:
     mass: float | None = None
     radii_of_gyration: np.ndarray | None = attrs.field(default=None, eq=False)
     output: Path
+    #: ``[conditions]``: drafts [m] × trims by the stern [m] to compute (empty: the one [hull] draft)
+    condition_drafts: tuple = ()
+    condition_trims: tuple = ()
 
 
 class _Reader:
@@ -393,8 +397,38 @@ def load_hull_file(path: str | Path) -> HullSpec:
     if not isinstance(out_file, str) or not out_file.endswith(".nc"):
         raise out.fail("file", out_file, "a netCDF file name ending in .nc")
 
-    return HullSpec(path=path, name=name, kind=kind, mesh=mesh, rho=rho, g=g, water_depth=water_depth,
+    conditions = _conditions(path, data.get("conditions"), kind, geometry, water_depth)
+    return HullSpec(path=path, name=name, kind=kind, mesh=mesh, rho=rho, g=g, water_depth=water_depth, **conditions,
                     omega=omega, zero_frequency=f.boolean("zero", True),
                     infinite_frequency=f.boolean("infinite", True), heading=heading,
                     reference_point=reference_point, cog=b.vector("cog", 3), mass=mass,
                     radii_of_gyration=radii, output=(folder / out_file), **geometry)
+
+
+def _conditions(path: Path, table, kind: str, geometry: dict, water_depth: float) -> dict:
+    """``[conditions] draft = [...], trim = [...]`` → the draft × trim set (empty without the table)."""
+    if table is None:
+        return {}
+    c = _Reader(path, "conditions", table)
+    drafts = c.vector("draft", minimum=0.0)
+    trims = c.vector("trim")
+    drafts = np.array([geometry["draft"]]) if drafts is None else drafts
+    trims = np.zeros(1) if trims is None else trims
+    for key, values in (("draft", drafts), ("trim", trims)):
+        if np.unique(values).size != values.size:
+            raise c.fail(key, table[key], "distinct values [m]")
+    if kind == "wigley" and np.any(trims != 0):
+        raise c.fail("trim", table["trim"], "all 0 for a Wigley hull (its shape is defined relative to its draft, "
+                                            "so it cannot be meshed above the waterline and trimmed); use box or "
+                                            "offsets")
+    deepest = float(np.max(drafts) + np.max(np.abs(trims)) / 2)
+    if geometry.get("depth") is not None and deepest > geometry["depth"]:
+        raise c.fail("draft", table.get("draft", geometry["draft"]),
+                     f"drafts whose deepest end (draft + |trim|/2 = {deepest:g} m) stays within the hull depth "
+                     f"{geometry['depth']:g} m")
+    if not deepest < water_depth:
+        raise c.fail("draft", table.get("draft", geometry["draft"]),
+                     f"conditions whose deepest end ({deepest:g} m) is above the sea bed "
+                     f"(water_depth {water_depth:g} m)")
+    return {"condition_drafts": tuple(float(d) for d in np.sort(drafts)),
+            "condition_trims": tuple(float(t) for t in np.sort(trims))}
