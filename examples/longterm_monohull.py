@@ -1,10 +1,11 @@
 """Long-term extremes of the monohull in the North Atlantic: full long-term integration and IFORM.
 
-Run from the repository root: ``python examples/longterm_monohull.py [OUTPUT_DIR]`` (default
-``longterm-results/``). Writes ``longterm_extremes.csv`` and ``longterm_exceedance.png``.
+Run from the repository root: ``python examples/longterm_monohull.py [OUTPUT_DIR]`` (default: a new
+temporary folder, printed). Writes ``longterm_extremes.csv`` and ``longterm_exceedance.png``.
 """
 
 import sys
+import tempfile
 import warnings
 from pathlib import Path
 
@@ -15,7 +16,7 @@ from seakeep_core.criteria import unit_hs_moments, write_table
 from seakeep_core.longterm import plot_long_term
 
 HERE = Path(__file__).resolve().parent
-out = Path(sys.argv[1] if len(sys.argv) > 1 else "longterm-results")
+out = Path(sys.argv[1]) if len(sys.argv) > 1 else Path(tempfile.mkdtemp(prefix="seakeep-longterm-"))
 out.mkdir(exist_ok=True)
 
 db = sk.open_hydrodb(HERE / "vessels" / "monohull" / "monohull.nc")
@@ -53,3 +54,4 @@ print(table["extreme"].to_pandas().round(4))
 print("20-year IFORM (p = 0.9), largest over headings and speeds:")
 print(table["iform_20y_max_over_headings_speeds"].to_pandas().round(4))
 print(f"joint model: {model}")
+print(f"written to {out}")
