@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import seakeep_core as sk
@@ -58,17 +58,17 @@ def test_between_nodes_is_second_order(analytic_db):
     assert 3.6 < errors[0] / errors[1] < 4.4
 
 
-_GRID: dict = {}
+@pytest.fixture(scope="module")
+def grid_3x3(analytic_db):
+    return _grid(analytic_db, [4.0, 5.0, 6.0], [-1.0, 0.0, 1.0])
 
 
-@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=30, deadline=None)
 @given(draft=st.floats(4.0, 6.0), trim=st.floats(-1.0, 1.0))
-def test_interpolation_stays_within_the_nodes(analytic_db, draft, trim):
+def test_interpolation_stays_within_the_nodes(grid_3x3, draft, trim):
     """Invariant: a bilinear value is a convex combination of the four surrounding nodes, so it lies between their
     smallest and largest value (heave added mass)."""
-    if "db" not in _GRID:  # the fixture is a stateless builder: build the 3 × 3 grid once
-        _GRID["db"] = _grid(analytic_db, [4.0, 5.0, 6.0], [-1.0, 0.0, 1.0])
-    db = _GRID["db"]
+    db = grid_3x3
     a33 = db.dataset["added_mass"].sel(influenced_dof="heave", radiating_dof="heave").isel(speed=0, omega=3)
     value = float(db.interp(draft=draft, trim=trim).dataset["added_mass"].sel(
         influenced_dof="heave", radiating_dof="heave").isel(speed=0, omega=3))
