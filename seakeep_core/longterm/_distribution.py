@@ -29,7 +29,7 @@ import xarray as xr
 
 from ..criteria import ScatterDiagram
 from ..criteria._operability import _weights
-from ..errors import InputError
+from ..errors import ConvergenceError, InputError
 from ..statistics._distributions import rice_pdf, rice_survival
 from ._moments import check_moments, moments_at, response_units
 
@@ -147,8 +147,11 @@ class LongTermDistribution:
         if self.method == "rice":  # maxima may be negative; the n-year level is far above zero anyway
             lo -= 10.0 * sig_max
         log_target = np.broadcast_to(np.log(target)[None, None, :], hi.shape)
-        x = 0.5 * (lo + hi)
-        for _ in range(_ITERATIONS):  # Newton on ln ν(x) − ln(1/T), kept inside a shrinking bracket
+        active = np.broadcast_to(total[..., None] > 0, hi.shape)  # an unexcited response has x_n = 0
+        # start at the single-sea-state estimate of the most severe cell, then Newton on ln ν(x) − ln(1/T),
+        # kept inside a shrinking bracket (bisection when a step leaves it)
+        x = np.minimum(sig_max * np.sqrt(2.0 * np.log(np.maximum(total[..., None] * seconds, 2.0))), hi)
+        for _ in range(_ITERATIONS):
             rate, d_rate = self._rate_of(x, slope=True)
             with np.errstate(divide="ignore", invalid="ignore"):
                 f = np.log(rate) - log_target
@@ -157,12 +160,13 @@ class LongTermDistribution:
             new = x - step
             bad = ~np.isfinite(new) | (new < lo) | (new > hi)
             new = np.where(bad, 0.5 * (lo + hi), new)
-            done = np.abs(new - x) <= 1e-12 * np.maximum(sig_max, 1e-300)
+            done = ~active | (np.abs(new - x) <= 1e-12 * sig_max)
             x = new
             if np.all(done):
                 break
-        lo = hi = x
-        value = np.where(total[..., None] > 0, 0.5 * (lo + hi), 0.0)
+        else:
+            raise ConvergenceError(f"the n-year level did not converge in {_ITERATIONS} iterations")
+        value = np.where(active, x, 0.0)
         extra = [("years", np.atleast_1d(np.asarray(years, dtype=float)))]
         out = self._wrap(value, extra, {"long_name": "n-year extreme response (one expected exceedance)",
                                         "method": self.method})

@@ -154,3 +154,14 @@ def test_bad_input_is_named(moments_factory):
         long_term(mom.sel(order=[0, 2]), scatter, method="rice")
     with pytest.raises(InputError, match="fewer than one"):
         dist.extreme(1e-9)
+
+
+def test_unexcited_response_has_zero_extreme(moments_factory):
+    """A response the sea does not excite (m0 = 0, e.g. roll in head seas) has n-year value 0 and zero cycle
+    rate, next to an excited one that keeps its closed form (exact)."""
+    scatter = _one_column([3.0, 5.0], [1.0])
+    m0 = np.array([0.0, 0.09])[:, None, None, None]
+    dist = long_term(moments_factory(m0, m0 * OMEGA0**2, periods=[7.0, 9.0], responses=("roll", "heave")), scatter)
+    x = dist.extreme(20.0).values.ravel()
+    assert x[0] == 0.0
+    assert x[1] == pytest.approx(np.sqrt(2 * 0.09 * 16 * np.log(20 * YEAR * OMEGA0 / (2 * np.pi))), rel=1e-9)
