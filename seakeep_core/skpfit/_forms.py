@@ -19,13 +19,13 @@ import numpy as np
 from .._suggest import did_you_mean
 from ..errors import InputError
 
-#: form name → (description, units of the dimensional amplitude per unit wave amplitude)
+#: form name → (description, units of the response, per unit wave amplitude as for every transfer)
 FORMS = {
-    "heave": ("z/A", "m/m"),
-    "pitch": ("theta/(kA)", "rad/m"),
-    "roll": ("phi/(kA)", "rad/m"),
-    "relative_motion": ("r/A", "m/m"),
-    "acceleration": ("a/(omega_e^2 A)", "m/s^2/m"),
+    "heave": ("z/A", "m"),
+    "pitch": ("theta/(kA)", "rad"),
+    "roll": ("phi/(kA)", "rad"),
+    "relative_motion": ("r/A", "m"),
+    "acceleration": ("a/(omega_e^2 A)", "m/s²"),
 }
 
 

@@ -84,7 +84,7 @@ def test_known_rao_is_reproduced_and_usable_by_short_term():
     assert np.max(np.abs(fit.curve(fine * SCALE) - heave_rao(fine))) < 0.05
     omega = np.linspace(0.05, 4.0, 400)
     tr = skp_transfer([fit], omega, label="heave")
-    assert tr.dtype.kind == "f" and tr.attrs["units"] == "m/m"
+    assert tr.dtype.kind == "f" and tr.attrs["units"] == "m"
     exact = tr.copy(data=heave_rao(np.abs(encounter(omega, beta, speed)))[:, None, None])
     sea = SeaState.from_components([(spectrum("jonswap", hs=3.0, tp=9.0), 0.0, None)])
     a = short_term(tr, sea, ship_heading=np.pi, speed=speed)
@@ -158,3 +158,20 @@ def test_bad_input():
         fit_skp(x, y, form="heaving", length=L, heading=np.pi)
     with pytest.raises(InputError, match="end_x"):
         fit_skp(np.linspace(0.2, 2, 12), np.ones(12), form="heave", length=L, heading=np.pi, end_x=(5.0, 6.0))
+
+
+def test_transfer_feeds_criteria_and_limiting_hs():
+    """The amplitude transfer goes through unit_hs_moments and limiting_hs like any response: an RMS criterion's
+    limiting Hs is allowable / RMS-per-unit-Hs (linear scaling in Hs, exact to 1e-12) and the units are checked."""
+    from seakeep_core.criteria import Rms, limiting_hs, unit_hs_moments
+
+    we = np.linspace(0.15, 2.6, 18)
+    fits = [fit_skp(we, heave_rao(we), form="heave", length=L, heading=beta, speed=4.0,
+                    end_x=(0.1 * SCALE, 4.0 * SCALE)) for beta in (np.pi / 2, np.pi)]
+    tr = skp_transfer(fits, np.linspace(0.05, 4.0, 300), label="heave")
+    periods = np.array([6.0, 8.0, 10.0, 12.0])
+    moments = unit_hs_moments(tr, periods, ship_heading=np.pi, speed=4.0)
+    crit = Rms(response="heave", allowable=0.5, response_units="m")
+    out = limiting_hs([crit], moments, steepness=None)
+    rms_unit = np.sqrt(moments.sel(order=0, response="heave").values.ravel())
+    np.testing.assert_allclose(out["limiting_hs"].values.ravel(), 0.5 / rms_unit, rtol=1e-12)
