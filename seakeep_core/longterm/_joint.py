@@ -18,7 +18,7 @@ from scipy.optimize import curve_fit, minimize
 from scipy.special import ndtr, ndtri
 
 from ..criteria import ScatterDiagram
-from ..errors import InputError
+from ..errors import ConvergenceError, InputError
 from ._distribution import YEAR
 
 #: Hs classes with less probability than this are left out of the conditional fit
@@ -151,8 +151,16 @@ def fit_joint_hs_period(scatter: ScatterDiagram) -> JointHsPeriod:
     v = cond @ (log_t**2 + within) - m**2
     h = scatter.hs_centres[rows]
     weight = 1.0 / np.sqrt(marginal[rows])
-    a, _ = curve_fit(_mu, h, m, p0=[0.7, 1.3, 0.13], sigma=weight, bounds=([-5, 0, 0], [5, 10, 3]), maxfev=20000)
-    b, _ = curve_fit(_sigma, h, np.sqrt(np.maximum(v, 1e-8)), p0=[0.1, 0.1, -0.2], sigma=weight,
-                     bounds=([0, -2, -10], [2, 2, 2]), maxfev=20000)
+    try:
+        a, _ = curve_fit(_mu, h, m, p0=[0.7, 1.3, 0.13], sigma=weight, bounds=([-5, 0, 0], [5, 10, 3]),
+                         maxfev=20000)
+        b, _ = curve_fit(_sigma, h, np.sqrt(np.maximum(v, 1e-8)), p0=[0.1, 0.1, -0.2], sigma=weight,
+                         bounds=([0, -2, -10], [2, 2, 2]), maxfev=20000)
+    except (RuntimeError, ValueError) as exc:
+        raise ConvergenceError(f"scatter diagram {scatter.name!r}: the conditional log-normal period model "
+                               f"(mu(h), sigma(h)) could not be fitted: {exc}") from None
+    if not best.success or not np.all(np.isfinite(best.x)):
+        raise ConvergenceError(f"scatter diagram {scatter.name!r}: the Weibull fit of Hs did not converge "
+                               f"({best.message})")
     return JointHsPeriod(alpha, beta, gamma, tuple(float(x) for x in a), tuple(float(x) for x in b),
                          period_kind=scatter.period_kind)
