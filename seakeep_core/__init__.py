@@ -27,6 +27,7 @@ _EXPORTS: dict[str, str] = {
     "build_dataset": ".hydrodb",
     "open_hydrodb": ".hydrodb",
     "concat_drafts": ".hydrodb._interp",
+    "concat_conditions": ".hydrodb",
     # motions
     "LoadingCondition": ".motions",
     "MotionRAO": ".motions",
@@ -56,6 +57,12 @@ _EXPORTS: dict[str, str] = {
     "load_pack": ".criteria",
     "limiting_hs": ".criteria",
     "operability": ".criteria",
+    # long-term extremes and SKP curve fits of model tests
+    "long_term": ".longterm",
+    "iform_extreme": ".longterm",
+    "fit_joint_hs_period": ".longterm",
+    "fit_skp": ".skpfit",
+    "skp_transfer": ".skpfit",
     # factories by plugin name
     "response": ".factories",
     "spectrum": ".factories",
@@ -76,8 +83,8 @@ _EXPORTS: dict[str, str] = {
     "ConvergenceError": ".errors",
     "SeakeepWarning": ".errors",
 }
-_SUBMODULES = ("conventions", "criteria", "errors", "parsing", "plugins", "plotting", "statistics", "testing",
-               "waves")
+_SUBMODULES = ("conventions", "criteria", "errors", "longterm", "parsing", "plugins", "plotting", "skpfit",
+               "statistics", "testing", "waves")
 
 __all__ = sorted([*_EXPORTS, *_SUBMODULES, "__version__"])
 
