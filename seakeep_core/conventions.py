@@ -129,3 +129,43 @@ def wave_phase_at(point_x, point_y, omega, heading, reference_point=(0.0, 0.0, 0
     dx = np.asarray(point_x, dtype=float) - reference_point[0]
     dy = np.asarray(point_y, dtype=float) - reference_point[1]
     return np.exp(-1j * k * (dx * np.cos(heading) + dy * np.sin(heading)))
+
+
+# -- nautical edges: compass directions ⇄ the earth frame ------------------------------------------
+# The earth frame of sea states and ship headings has x towards East and y towards North; angles are
+# counter-clockwise from East. Met-ocean sources and ship's officers speak compass: clockwise from
+# true North, waves and wind *coming from*. These are the only conversions between the two.
+
+
+def direction_from_compass(direction_deg, *, coming_from: bool = True):
+    """Compass wave direction [deg, clockwise from true North] → propagation direction θ [rad].
+
+    Parameters
+    ----------
+    direction_deg : array_like
+        Direction [deg true]; the waves come *from* it (``coming_from=True``, the meteorological
+        convention of ERA5, CMEMS and WW3 bulk parameters) or travel *towards* it.
+
+    Returns
+    -------
+    ndarray
+        θ [rad] in [0, 2π), counter-clockwise from East: a swell from the West (270°) gives 0, it
+        travels East.
+    """
+    going_to = np.asarray(direction_deg, dtype=float) + (180.0 if coming_from else 0.0)
+    return wrap_angle(np.deg2rad(90.0 - going_to))
+
+
+def compass_from_direction(theta, *, coming_from: bool = True):
+    """Propagation direction θ [rad, counter-clockwise from East] → compass direction [deg true]."""
+    going_to = 90.0 - np.rad2deg(np.asarray(theta, dtype=float))
+    return np.mod(going_to - (180.0 if coming_from else 0.0), 360.0)
+
+
+def heading_from_course(course_deg):
+    """True course [deg, clockwise from North] → ship heading ψ [rad, counter-clockwise from East].
+
+    The relative wave heading of DESIGN §2 is then β = θ − ψ: a ship steering 090° in a swell from the
+    West has β = 0, following seas.
+    """
+    return wrap_angle(np.deg2rad(90.0 - np.asarray(course_deg, dtype=float)))

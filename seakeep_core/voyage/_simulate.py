@@ -1,0 +1,302 @@
+"""Voyage simulation over a hindcast: one voyage per departure, every response against its criterion.
+
+For each departure the ship sails the route at the planned speeds; every ``step`` seconds it meets the
+sea state of the hindcast at its position and time (nearest cell, linear in time), made of the
+hindcast's partitions (wind sea + swell when the file has them, else the total sea), each a parametric
+spectrum with its own spreading and direction. The relative heading follows from the route's course.
+Each criterion's utilisation (statistic / allowable) is evaluated at every sample; the voyage's
+maximum normalised response is the largest over criteria and samples (seed 000: "voyage simulations",
+the maximum normalised response along the voyage), and the voyage succeeds when it is ≤ 1. Voluntary
+speed reduction and weather routing are not modelled here (see ``seakeep_core.routing``).
+
+Moments come from :class:`~seakeep_core.voyage._table.UnitHsTable` (tabulated per unit Hs, scaled by
+Hs²), so the cost per sea state is an interpolation, and the work is split in chunks of departures that
+an ``executor`` may run in parallel; results do not depend on the executor.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import attrs
+import numpy as np
+import xarray as xr
+
+from ..conventions import heading_from_course, ms_to_knots
+from ..errors import InputError
+from ..metocean import along_track
+from ._route import Route
+from ._table import UnitHsTable, period_ratio
+
+_PARTS = ("wind", "swell", "swell1", "swell2", "swell3")
+_PERIOD_KINDS = ("tp", "tm10", "t01", "t02")
+
+
+@attrs.frozen
+class SeaModel:
+    """Spectrum shape and spreading of one partition of the hindcast's sea states.
+
+    Parameters
+    ----------
+    spectrum : str
+        Registered spectrum name (``"jonswap"``, ``"pierson_moskowitz"``…), built with ``hs`` and ``tp``.
+    parameters : dict
+        Further spectrum parameters (e.g. ``{"gamma": 3.3}``).
+    spreading : Spreading, optional
+        Directional spreading about the partition's mean direction; ``None`` for long-crested.
+    """
+
+    spectrum: str = "jonswap"
+    parameters: dict = attrs.field(factory=dict)
+    spreading: object = None
+
+    def factory(self) -> Callable:
+        """``f(hs=, tp=)`` → the spectrum."""
+        from ..factories import spectrum
+
+        return lambda hs, tp: spectrum(self.spectrum, hs=hs, tp=tp, **self.parameters)
+
+
+def default_sea_models() -> dict[str, SeaModel]:
+    """Wind sea: JONSWAP γ 3.3 with cos-2s spreading s = 10; swell: JONSWAP γ 5, long-crested.
+
+    The same wind-sea model serves a hindcast that has only the total sea (key ``""``).
+    """
+    from ..factories import spreading
+
+    wind = SeaModel("jonswap", {"gamma": 3.3}, spreading("cos2s", s=10.0))
+    swell = SeaModel("jonswap", {"gamma": 5.0}, None)
+    return {"": wind, "wind": wind, "swell": swell, "swell1": swell, "swell2": swell, "swell3": swell}
+
+
+def _partitions(ds: xr.Dataset) -> list[tuple[str, str, str, str]]:
+    """(part, hs, period, dir) variable names of the partitions to add (total swell beats its parts)."""
+    parts = [p for p in _PARTS if f"hs_{p}" in ds]
+    if "swell" in parts:
+        parts = [p for p in parts if not p.startswith("swell") or p == "swell"]
+    if not parts or (parts == ["wind"] and "hs" in ds):
+        parts = [""] if "hs" in ds else parts
+    out = []
+    for part in parts:
+        suffix = f"_{part}" if part else ""
+        period = next((f"{k}{suffix}" for k in _PERIOD_KINDS if f"{k}{suffix}" in ds), None)
+        direction = f"dir{suffix}"
+        if period is None or direction not in ds:
+            raise InputError(f"the hindcast's {part or 'total'} sea has hs{suffix} but no "
+                             f"{'period' if period is None else direction}; tried "
+                             f"{', '.join(k + suffix for k in _PERIOD_KINDS)} and {direction}")
+        out.append((part, f"hs{suffix}", period, direction))
+    return out
+
+
+def _departures(departures) -> np.ndarray:
+    d = np.atleast_1d(np.asarray(departures, dtype="datetime64[s]"))
+    if d.ndim != 1 or d.size == 0:
+        raise InputError("departures must be a non-empty 1-D sequence of date-times")
+    if np.any(np.diff(d) <= np.timedelta64(0, "s")):
+        i = int(np.flatnonzero(np.diff(d) <= np.timedelta64(0, "s"))[0])
+        raise InputError(f"departures must be increasing and unique; departure {i + 1} ({d[i + 1]}) is not after "
+                         f"{d[i]}")
+    return d
+
+
+def _evaluate_chunk(tables, sea, speed_index, criteria, response_index, leg, n_legs):
+    """Utilisation maxima of one chunk of departures (module-level so that executors can pickle it)."""
+    total = None
+    for part, table in tables.items():
+        hs, tp, beta = sea[part]
+        m = table.moments(tp, beta, speed_index) * (hs**2)[None, ..., None]
+        total = m if total is None else total + m
+    orders = next(iter(tables.values())).orders
+    n_dep = total.shape[1]
+    per_leg = np.full((len(criteria), n_dep, n_legs), -np.inf)
+    statistic = np.empty((len(criteria), n_dep))
+    worst = np.empty((len(criteria), n_dep))
+    worst_sample = np.empty((len(criteria), n_dep), dtype=int)
+    for c, crit in enumerate(criteria):
+        r = response_index[crit.response]
+        mom = {o: total[r, ..., k] for k, o in enumerate(orders)}
+        u = crit.utilisation(mom)
+        s = crit.statistic(mom)
+        for k in range(n_legs):
+            cols = leg == k
+            if np.any(cols):
+                per_leg[c, :, k] = u[:, cols].max(axis=1)
+        worst_sample[c] = np.argmax(u, axis=1)
+        worst[c] = u[np.arange(n_dep), worst_sample[c]]
+        statistic[c] = s.max(axis=1)
+    return per_leg, worst, worst_sample, statistic
+
+
+def simulate(route: Route, hindcast: xr.Dataset, transfers: Sequence[xr.DataArray], pack, *, departures,
+             step: float = 3 * 3600.0, sea_models: dict | None = None, heading_step: float = np.deg2rad(5.0),
+             n_periods: int = 48, chunk_size: int = 500, executor=None,
+             progress: Callable[[str, int, int], None] | None = None) -> xr.Dataset:
+    """Sail ``route`` from every departure through ``hindcast`` and check every criterion of ``pack``.
+
+    Parameters
+    ----------
+    route : Route
+        The voyage plan (its own ``departure`` is ignored; ``departures`` place it in time).
+    hindcast : xarray.Dataset
+        Canonical met-ocean dataset (:func:`~seakeep_core.metocean.open_metocean`), gridded.
+    transfers : sequence of xarray.DataArray
+        Response transfer functions per unit wave amplitude (``Response.transfer(motions)``), labelled
+        as the criteria name them, with the route's speeds among their ``speed`` values [m/s].
+    pack : CriteriaPack or sequence of Criterion
+        The criteria (a configured pack, safety margin included).
+    departures : sequence of datetime64
+        Departure times, increasing.
+    step : float
+        Sampling interval along the track [s] (default 3 h, the duration of a short-term sea state).
+    sea_models : dict, optional
+        :class:`SeaModel` per partition (``"wind"``, ``"swell"``, ``"swell1"``…, ``""`` for the total sea);
+        defaults :func:`default_sea_models`.
+    heading_step : float
+        Relative-heading step of the unit-Hs tables [rad].
+    n_periods : int
+        Peak periods of the tables, geometric over the range the voyages meet.
+    chunk_size : int
+        Departures per chunk of work.
+    executor : concurrent.futures.Executor, optional
+        Runs the chunks (e.g. ``dask.distributed.Client(...).get_executor()``); ``None``: in this process.
+    progress : callable, optional
+        ``progress(step, done, total)`` after each chunk.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``utilisation`` (departure, leg, criterion) [-]: the largest along each leg; ``max_utilisation``
+        (departure) and ``governing`` (departure); ``criterion_max_utilisation`` (departure, criterion);
+        ``statistic`` (departure, criterion): each criterion's statistic at its voyage maximum [SI units
+        of the response, see ``statistic_units``]; ``worst_time`` (departure) and ``worst_hs`` [m] where
+        the maximum occurs; ``success`` (departure); and ``success_rate`` [-].
+    """
+    from ..criteria._limiting import as_criteria
+
+    departures = _departures(departures)
+    criteria, _ = as_criteria(pack)
+    labels = [str(t.attrs.get("label") or t.name) for t in transfers]
+    response_index = {lab: i for i, lab in enumerate(labels)}
+    missing = sorted({c.response for c in criteria} - set(labels))
+    if missing:
+        raise InputError(f"the criteria name responses {missing} that are not among the transfers {labels}")
+    models = {**default_sea_models(), **(sea_models or {})}
+    track = route.track(step)
+    times = departures[:, None] + np.round(track["elapsed"]).astype("timedelta64[s]")[None, :]
+    parts = _partitions(hindcast)
+    names = [v for p in parts for v in p[1:]]
+    sea_raw = along_track(hindcast, track["lat_deg"], track["lon_deg"], times, variables=names)
+    psi = heading_from_course(track["course_deg"])
+    speeds = np.unique(route.speed)
+    speed_index = np.searchsorted(speeds, route.speed[track["leg"]])
+    available = np.asarray(transfers[0]["speed"].values, dtype=float) if "speed" in transfers[0].dims else None
+    if available is not None:
+        far = [float(s) for s in speeds if not np.any(np.isclose(available, s, rtol=1e-4, atol=1e-6))]
+        if far:
+            raise InputError(f"route speeds {np.round(ms_to_knots(far), 3).tolist()} kn are not among the "
+                             f"transfers' speeds {np.round(ms_to_knots(available), 3).tolist()} kn; solve the motions "
+                             f"at the route's speeds")
+        speeds = available[[int(np.argmin(np.abs(available - s))) for s in speeds]]
+    tables, sea = {}, {}
+    for part, hs_name, period_name, dir_name in parts:
+        model = models.get(part)
+        if model is None:
+            raise InputError(f"no sea model for partition {part!r}; give sea_models[{part!r}]")
+        factory = model.factory()
+        kind = period_name.partition("_")[0]
+        tp = np.asarray(sea_raw[period_name].values) / period_ratio(factory, kind)
+        hs = np.asarray(sea_raw[hs_name].values)
+        beta = np.mod(np.asarray(sea_raw[dir_name].values) - psi[None, :], 2 * np.pi)
+        lo, hi = float(tp.min()), float(tp.max())
+        periods = np.geomspace(lo * 0.999, hi * 1.001, n_periods) if hi > lo else np.array([lo * 0.999, lo * 1.001])
+        tables[part] = UnitHsTable.build(transfers, spectrum=factory, spreading=model.spreading, periods=periods,
+                                         heading_step=heading_step, speeds=speeds)
+        sea[part] = (hs, tp, beta)
+    chunks = [slice(a, min(a + chunk_size, departures.size)) for a in range(0, departures.size, chunk_size)]
+    args = [(tables, {p: tuple(x[sl] for x in v) for p, v in sea.items()}, speed_index, criteria, response_index,
+             track["leg"], route.n_legs) for sl in chunks]
+    report = progress or (lambda *a: None)
+    results = []
+    if executor is None:
+        for k, a in enumerate(args):
+            results.append(_evaluate_chunk(*a))
+            report("voyages", k + 1, len(args))
+    else:
+        futures = [executor.submit(_evaluate_chunk, *a) for a in args]
+        for k, f in enumerate(futures):
+            results.append(f.result())
+            report("voyages", k + 1, len(args))
+    per_leg = np.concatenate([r[0] for r in results], axis=1)
+    worst = np.concatenate([r[1] for r in results], axis=1)
+    worst_sample = np.concatenate([r[2] for r in results], axis=1)
+    statistic = np.concatenate([r[3] for r in results], axis=1)
+    return _assemble(route, departures, criteria, per_leg, worst, worst_sample, statistic, step, times, sea_raw,
+                     parts, labels, transfers)
+
+
+def _assemble(route, departures, criteria, per_leg, worst, worst_sample, statistic, step, times, sea_raw, parts,
+              labels, transfers):
+    keys = [c.key for c in criteria]
+    overall = worst.max(axis=0)
+    gov = np.argmax(worst, axis=0)
+    n_dep = departures.size
+    sample = worst_sample[gov, np.arange(n_dep)]
+    hs_total = np.sqrt(sum(np.asarray(sea_raw[p[1]].values) ** 2 for p in parts))
+    units = {lab: str(t.attrs.get("units", "")) for lab, t in zip(labels, transfers, strict=True)}
+    success = overall <= 1.0
+    ds = xr.Dataset(
+        {"utilisation": (("departure", "leg", "criterion"), per_leg.transpose(1, 2, 0),
+                         {"units": "1", "long_name": "largest utilisation (statistic / allowable) on the leg"}),
+         "criterion_max_utilisation": (("departure", "criterion"), worst.T,
+                                       {"units": "1", "long_name": "largest utilisation along the voyage"}),
+         "max_utilisation": ("departure", overall, {"units": "1", "long_name": "voyage maximum normalised response"}),
+         "governing": ("departure", np.asarray(keys, dtype=str)[gov], {"long_name": "governing criterion"}),
+         "statistic": (("departure", "criterion"), statistic.T,
+                       {"long_name": "largest value of each criterion's statistic along the voyage"}),
+         "worst_time": ("departure", times[np.arange(n_dep), sample].astype("datetime64[ns]"),
+                        {"long_name": "when the voyage maximum occurs"}),
+         "worst_hs": ("departure", hs_total[np.arange(n_dep), sample],
+                      {"units": "m", "long_name": "significant wave height at the voyage maximum"}),
+         "success": ("departure", success, {"long_name": "all criteria met along the whole voyage"}),
+         "success_rate": ((), float(success.mean()), {"units": "1", "long_name": "fraction of successful voyages"})},
+        coords={"departure": departures.astype("datetime64[ns]"), "leg": np.arange(route.n_legs),
+                "criterion": np.asarray(keys, dtype=str),
+                "response": ("criterion", np.asarray([c.response for c in criteria], dtype=str)),
+                "statistic_units": ("criterion", np.asarray([units.get(c.response, "") for c in criteria], dtype=str)),
+                "allowable": ("criterion", np.asarray([c.allowable * c.safety_margin for c in criteria]),
+                              {"long_name": "allowable value, safety margin included (SI units of the statistic)"})},
+        attrs={"route": route.name, "step_s": step, "partitions": ", ".join(p[0] or "total" for p in parts),
+               "duration_h": route.duration / 3600.0, "distance_nm": route.distance / 1852.0})
+    return ds
+
+
+def design_values(result: xr.Dataset, success_rate: float = 0.9) -> xr.Dataset:
+    """Design values at a required success rate: per criterion, the statistic exceeded in only 1 − rate of voyages.
+
+    Parameters
+    ----------
+    result : xarray.Dataset
+        Output of :func:`simulate`.
+    success_rate : float
+        Required fraction of voyages (0 < rate ≤ 1), e.g. 0.9: the design value is exceeded on 10 % of
+        departures (seed 000, "voyage simulations").
+
+    Returns
+    -------
+    xarray.Dataset
+        ``design_value`` (criterion) [SI units of the statistic], ``design_utilisation`` (criterion) [-] and
+        ``design_max_utilisation`` [-] — the empirical ``success_rate`` quantiles over departures (linear
+        interpolation between order statistics).
+    """
+    if not 0 < success_rate <= 1:
+        raise InputError(f"success_rate must be in (0, 1], got {success_rate!r}")
+    q = float(success_rate)
+    return xr.Dataset(
+        {"design_value": ("criterion", np.quantile(result["statistic"].values, q, axis=0),
+                          {"long_name": f"statistic exceeded on {100 * (1 - q):.3g} % of voyages"}),
+         "design_utilisation": ("criterion", np.quantile(result["criterion_max_utilisation"].values, q, axis=0),
+                                {"units": "1"}),
+         "design_max_utilisation": ((), float(np.quantile(result["max_utilisation"].values, q)), {"units": "1"})},
+        coords={k: result[k] for k in ("criterion", "response", "statistic_units", "allowable")},
+        attrs={"success_rate": q, "n_voyages": int(result.sizes["departure"])})

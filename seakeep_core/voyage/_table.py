@@ -1,0 +1,119 @@
+"""Response moments per unit Hs, tabulated once over peak period, relative heading and speed.
+
+A linear response's spectral moments in a parametric sea state scale with Hs²: m_n = Hs² · m̂_n(Tp, β, U)
+(SKP's g-table, seed 001 eq. 3.9, extended to every moment order). A voyage meets millions of sea
+states, so :class:`UnitHsTable` computes m̂ once on a grid — one call of the statistics kernel — and
+interpolates it: linearly in ln Tp and periodically-linearly in the relative heading β = θ − ψ. Sea and
+swell add their moments. The interpolation error of the default grid (60 periods 2.5–30 s, 5° headings)
+is tested against the direct kernel path in tests/core/voyage/test_table.py.
+"""
+
+from __future__ import annotations
+
+import attrs
+import numpy as np
+
+from ..criteria._moments import unit_hs_moments
+from ..errors import InputError
+
+#: default peak-period grid [s] of the tables
+DEFAULT_PERIODS = np.geomspace(2.5, 30.0, 60)
+#: default relative-heading step [rad]
+DEFAULT_HEADING_STEP = np.deg2rad(5.0)
+_REFERENCE_OMEGA = np.geomspace(0.02, 40.0, 8000)
+
+
+def period_ratio(spectrum, kind: str) -> float:
+    """T_kind / Tp [-] of a spectrum shape (``spectrum(hs=1, tp=1)`` callable), by quadrature.
+
+    ``kind`` is ``"tp"``, ``"t01"`` (2π m0/m1), ``"t02"`` (2π √(m0/m2)) or ``"tm10"`` (2π m−1/m0).
+    """
+    if kind == "tp":
+        return 1.0
+    tp = 10.0  # peak at 0.63 rad/s: the grid reaches 60 peak frequencies, so the tails are resolved
+    w = _REFERENCE_OMEGA
+    s = np.asarray(spectrum(hs=1.0, tp=tp).density(w), dtype=float)
+    m = {n: np.trapezoid(s * w**n, w) for n in (-1, 0, 1, 2)}
+    periods = {"t01": 2 * np.pi * m[0] / m[1], "t02": 2 * np.pi * np.sqrt(m[0] / m[2]),
+               "tm10": 2 * np.pi * m[-1] / m[0]}
+    if kind not in periods:
+        raise InputError(f"period kind must be one of tp, t01, t02, tm10, got {kind!r}")
+    ratios = {k: v / tp for k, v in periods.items()}
+    return float(ratios[kind])
+
+
+@attrs.frozen
+class UnitHsTable:
+    """m̂_n(response, Tp, β, U): moments per unit Hs of one sea-state model (spectrum shape + spreading).
+
+    Build it with :meth:`build`; read it with :meth:`moments`.
+    """
+
+    values: np.ndarray  # (response, period, heading, speed, order)
+    responses: tuple[str, ...]
+    periods: np.ndarray  # Tp [s], increasing
+    headings: np.ndarray  # β [rad], 0 … 2π − step, uniform
+    speeds: np.ndarray  # [m/s]
+    orders: tuple[int, ...]
+    units: tuple[str, ...]
+
+    @classmethod
+    def build(cls, transfers, *, spectrum, spreading=None, periods=DEFAULT_PERIODS,
+              heading_step: float = DEFAULT_HEADING_STEP, speeds=(0.0,), orders=(0, 1, 2, 4),
+              omega=None) -> UnitHsTable:
+        """Tabulate with one kernel call.
+
+        Parameters
+        ----------
+        transfers : list of xarray.DataArray
+            Response transfer functions per unit wave amplitude.
+        spectrum : callable
+            ``spectrum(hs=1.0, tp=T)`` → an object with ``density(omega)`` [m²·s/rad].
+        spreading : Spreading, optional
+            Directional spreading about the mean direction (None: long-crested).
+        periods : array_like
+            Peak periods [s], increasing.
+        heading_step : float
+            Relative-heading step [rad]; must divide 2π.
+        speeds : array_like
+            Ship speeds [m/s], among the transfers'.
+        """
+        n = round(2 * np.pi / heading_step)
+        if n < 4 or not np.isclose(n * heading_step, 2 * np.pi):
+            raise InputError(f"heading_step must divide 360° into at least 4 steps, got {np.rad2deg(heading_step)}°")
+        beta = np.arange(n) * (2 * np.pi / n)
+        m = unit_hs_moments(list(transfers), periods, spectrum=spectrum, period_kind="tp",
+                            ship_heading=np.mod(-beta, 2 * np.pi), speed=np.asarray(speeds, dtype=float),
+                            wave_direction=0.0, spreading=spreading, omega=omega, orders=orders)
+        units = tuple(str(u) for u in m["units"].values) if "units" in m.coords else ("",) * m.sizes["response"]
+        return cls(values=np.ascontiguousarray(m.values), responses=tuple(str(r) for r in m["response"].values),
+                   periods=np.asarray(m["period"].values, dtype=float), headings=beta,
+                   speeds=np.atleast_1d(np.asarray(speeds, dtype=float)), orders=tuple(int(o) for o in orders),
+                   units=units)
+
+    def moments(self, tp, beta, speed_index) -> np.ndarray:
+        """Interpolated m̂ (response, *shape, order) at peak periods ``tp`` [s] and headings ``beta`` [rad].
+
+        ``tp``, ``beta`` and ``speed_index`` (indices into :attr:`speeds`) broadcast to one shape.
+        Periods outside the table's range raise :class:`InputError`.
+        """
+        tp, beta, speed_index = np.broadcast_arrays(np.asarray(tp, dtype=float), np.asarray(beta, dtype=float),
+                                                    np.asarray(speed_index))
+        p = self.periods
+        bad = ~np.isfinite(tp) | (tp < p[0] * (1 - 1e-12)) | (tp > p[-1] * (1 + 1e-12))
+        if np.any(bad):
+            raise InputError(f"peak period {tp[bad].ravel()[0]:.4g} s is outside the table's {p[0]:.4g}–{p[-1]:.4g} s")
+        x = np.interp(np.log(tp), np.log(p), np.arange(p.size))
+        i = np.minimum(x.astype(int), p.size - 2)
+        u = x - i
+        nh = self.headings.size
+        y = np.mod(beta, 2 * np.pi) / (2 * np.pi / nh)
+        j = np.floor(y).astype(int) % nh
+        v = y - np.floor(y)
+        j1 = (j + 1) % nh
+        t = self.values  # (r, p, h, s, o)
+        out = ((1 - u) * (1 - v))[..., None] * t[:, i, j, speed_index] \
+            + ((1 - u) * v)[..., None] * t[:, i, j1, speed_index] \
+            + (u * (1 - v))[..., None] * t[:, i + 1, j, speed_index] \
+            + (u * v)[..., None] * t[:, i + 1, j1, speed_index]
+        return out
