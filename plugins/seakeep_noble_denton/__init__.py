@@ -8,7 +8,7 @@ verified is a parameter without a default.
 """
 
 from ._design import CASES, LOAD_CASES, design_accelerations, design_accelerations_from_pack, select_case
-from ._sea import TP_RANGE_COEFFICIENTS, design_mpe, design_peak_period_range
+from seakeep_core.criteria import TP_RANGE_COEFFICIENTS, design_mpe, design_peak_period_range
 
 __all__ = ["CASES", "LOAD_CASES", "TP_RANGE_COEFFICIENTS", "design_accelerations", "design_accelerations_from_pack",
            "design_mpe", "design_peak_period_range", "select_case"]

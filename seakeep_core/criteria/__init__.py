@@ -6,10 +6,12 @@
 * :class:`CriteriaPack`, :func:`load_pack` — named, versioned sets of criteria shipped as TOML.
 * :func:`limiting_hs` — limiting significant wave height per period, heading and speed.
 * :class:`ScatterDiagram`, :func:`operability` — percentage operability over sea areas.
+* :func:`design_mpe`, :func:`design_peak_period_range` — design values in a design sea state (0030/ND).
 * :func:`write_table` and the ``plot_*`` functions (PNG) — outputs.
 """
 
 from ._criterion import Criterion
+from ._design import TP_RANGE_COEFFICIENTS, design_mpe, design_peak_period_range
 from ._kinds import CORE_KINDS, EventRate, Mpe, Probability, Quantile, Rms, Significant
 from ._limiting import SKP_PERIODS, limiting_hs, steepness_limit
 from ._loader import load_pack
@@ -22,6 +24,7 @@ from ._tables import write_table
 from ._weibull import fit_weibull, weibull_cdf
 
 __all__ = ["CORE_KINDS", "SKP_PERIODS", "CriteriaPack", "Criterion", "EventRate", "Mpe", "Probability", "Quantile",
-           "Rms", "ScatterDiagram", "Significant", "fit_weibull", "limiting_hs", "load_pack", "operability",
+           "Rms", "ScatterDiagram", "Significant", "TP_RANGE_COEFFICIENTS", "design_mpe", "design_peak_period_range",
+           "fit_weibull", "limiting_hs", "load_pack", "operability",
            "plot_limiting_hs", "plot_operability_per_criterion", "plot_operability_vs_heading", "steepness_limit",
            "unit_hs_moments", "weibull_cdf", "write_table"]

@@ -1,5 +1,7 @@
 """Design sea states and design values: the 0030/ND peak-period range and the 3-h MPE.
 
+(Core, so that voyages and the Noble Denton plugin share one implementation.)
+
 For a design significant wave height Hs [m] the peak period is varied over
 √(13 Hs) ≤ Tp ≤ √(30 Hs) [s] (reference/criteria.md §2.3, also seed 000), and the design value of
 a response is its most probable maximum in the exposure, √(2 m0 ln(t/Tz)), maximised over that
@@ -13,7 +15,8 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from seakeep_core import InputError, conventions
+from .. import conventions
+from ..errors import InputError
 
 TP_RANGE_COEFFICIENTS = (13.0, 30.0)
 
