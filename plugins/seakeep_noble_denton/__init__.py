@@ -7,8 +7,9 @@ Everything here comes from secondary sources (reference/criteria.md §2); what c
 verified is a parameter without a default.
 """
 
-from ._design import CASES, LOAD_CASES, design_accelerations, design_accelerations_from_pack, select_case
 from seakeep_core.criteria import TP_RANGE_COEFFICIENTS, design_mpe, design_peak_period_range
+
+from ._design import CASES, LOAD_CASES, design_accelerations, design_accelerations_from_pack, select_case
 
 __all__ = ["CASES", "LOAD_CASES", "TP_RANGE_COEFFICIENTS", "design_accelerations", "design_accelerations_from_pack",
            "design_mpe", "design_peak_period_range", "select_case"]

@@ -23,8 +23,30 @@ from ._scatter import ScatterDiagram
 from ._tables import write_table
 from ._weibull import fit_weibull, weibull_cdf
 
-__all__ = ["CORE_KINDS", "SKP_PERIODS", "CriteriaPack", "Criterion", "EventRate", "Mpe", "Probability", "Quantile",
-           "Rms", "ScatterDiagram", "Significant", "TP_RANGE_COEFFICIENTS", "design_mpe", "design_peak_period_range",
-           "fit_weibull", "limiting_hs", "load_pack", "operability",
-           "plot_limiting_hs", "plot_operability_per_criterion", "plot_operability_vs_heading", "steepness_limit",
-           "unit_hs_moments", "weibull_cdf", "write_table"]
+__all__ = [
+           "CORE_KINDS",
+           "SKP_PERIODS",
+           "TP_RANGE_COEFFICIENTS",
+           "CriteriaPack",
+           "Criterion",
+           "EventRate",
+           "Mpe",
+           "Probability",
+           "Quantile",
+           "Rms",
+           "ScatterDiagram",
+           "Significant",
+           "design_mpe",
+           "design_peak_period_range",
+           "fit_weibull",
+           "limiting_hs",
+           "load_pack",
+           "operability",
+           "plot_limiting_hs",
+           "plot_operability_per_criterion",
+           "plot_operability_vs_heading",
+           "steepness_limit",
+           "unit_hs_moments",
+           "weibull_cdf",
+           "write_table",
+]

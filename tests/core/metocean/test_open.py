@@ -95,7 +95,7 @@ def test_unsorted_and_duplicate_times_name_the_step():
     raw = _grid(swh=(1.0, {"units": "m"}), pp1d=(8.0, {"units": "s"}))
     times = raw.time.values.copy()
     times[3] = times[2]
-    with pytest.raises(InputError, match="time step 3 .* is a duplicate"):
+    with pytest.raises(InputError, match=r"time step 3 .* is a duplicate"):
         canonicalise(raw.assign_coords(time=times))
     with pytest.raises(InputError, match="not increasing"):
         canonicalise(raw.isel(time=[0, 2, 1]))
