@@ -27,6 +27,10 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--quiet", action="store_true", help="no progress bar")
     val = sub.add_parser("validate", help="check an analysis file without computing anything")
     val.add_argument("analysis", type=Path)
+    voy = sub.add_parser("voyage", help="simulate a voyage over a hindcast: success rate and design values")
+    voy.add_argument("voyage", type=Path, help="voyage TOML file")
+    voy.add_argument("--out", type=Path, default=None, help="output folder (default: <voyage name>-results beside it)")
+    voy.add_argument("--quiet", action="store_true", help="no progress bar")
     sub.add_parser("plugins", help="list the installed plugin components")
     hydro = sub.add_parser("hydro", help="hydrodynamic databases")
     hsub = hydro.add_subparsers(dest="hydro_command", metavar="HYDRO_COMMAND")
@@ -49,6 +53,20 @@ def _cmd_run(args) -> int:
     result = run_analysis(analysis, out, progress=bar)
     print(f"seakeep: wrote {len(result.files)} files to {out}")
     for name in result.files:
+        print(f"  {name}")
+    return 0
+
+
+def _cmd_voyage(args) -> int:
+    from .voyage._file import load_voyage
+    from .voyage._run import run_voyage
+
+    vf = load_voyage(args.voyage)
+    out = args.out or vf.file.parent / f"{vf.file.stem}-results"
+    bar = ProgressBar(enabled=False if args.quiet else None)
+    files = run_voyage(vf, out, progress=bar)
+    print(f"seakeep: wrote {len(files)} files to {out}")
+    for name in files:
         print(f"  {name}")
     return 0
 
@@ -112,7 +130,8 @@ def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``seakeep`` console script; returns the exit code."""
     parser = _parser()
     args = parser.parse_args(argv)
-    commands = {"run": _cmd_run, "validate": _cmd_validate, "plugins": _cmd_plugins, "hydro": _cmd_hydro}
+    commands = {"run": _cmd_run, "validate": _cmd_validate, "plugins": _cmd_plugins, "hydro": _cmd_hydro,
+                "voyage": _cmd_voyage}
     if args.command is None:
         parser.print_help()
         return 2

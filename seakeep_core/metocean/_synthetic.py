@@ -57,7 +57,8 @@ def _field(rng, t_hours, x, y, *, tau_hours: float, n_waves: int, wavelength_km:
     phase = np.outer(x, kx) + np.outer(y, ky)  # (n_cell, K)
     a = _ar1(rng, t_hours.size, n_waves, rho)
     b = _ar1(rng, t_hours.size, n_waves, rho)
-    return (a @ np.cos(phase).T + b @ np.sin(phase).T) / np.sqrt(n_waves)
+    field = (a @ np.cos(phase).T + b @ np.sin(phase).T) / np.sqrt(n_waves)
+    return field.astype(np.float32)
 
 
 def synthetic_hindcast(lat, lon, time, *, seed: int = 0, wind_median_hs: float = 1.2,

@@ -105,17 +105,17 @@ def _evaluate_chunk(tables, sea, speed_index, criteria, response_index, leg, n_l
     total = None
     for part, table in tables.items():
         hs, tp, beta = sea[part]
-        m = table.moments(tp, beta, speed_index) * (hs**2)[None, ..., None]
+        m = table.moments(tp, beta, speed_index) * (hs**2)[..., None, None]
         total = m if total is None else total + m
     orders = next(iter(tables.values())).orders
-    n_dep = total.shape[1]
+    n_dep = total.shape[0]
     per_leg = np.full((len(criteria), n_dep, n_legs), -np.inf)
     statistic = np.empty((len(criteria), n_dep))
     worst = np.empty((len(criteria), n_dep))
     worst_sample = np.empty((len(criteria), n_dep), dtype=int)
     for c, crit in enumerate(criteria):
         r = response_index[crit.response]
-        mom = {o: total[r, ..., k] for k, o in enumerate(orders)}
+        mom = {o: total[..., r, k] for k, o in enumerate(orders)}
         u = crit.utilisation(mom)
         s = crit.statistic(mom)
         for k in range(n_legs):

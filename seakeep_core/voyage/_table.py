@@ -49,7 +49,7 @@ class UnitHsTable:
     Build it with :meth:`build`; read it with :meth:`moments`.
     """
 
-    values: np.ndarray  # (response, period, heading, speed, order)
+    values: np.ndarray  # (period, heading, speed, response, order), the layout the interpolation gathers
     responses: tuple[str, ...]
     periods: np.ndarray  # Tp [s], increasing
     headings: np.ndarray  # β [rad], 0 … 2π − step, uniform
@@ -86,13 +86,13 @@ class UnitHsTable:
                             ship_heading=np.mod(-beta, 2 * np.pi), speed=np.asarray(speeds, dtype=float),
                             wave_direction=0.0, spreading=spreading, omega=omega, orders=orders)
         units = tuple(str(u) for u in m["units"].values) if "units" in m.coords else ("",) * m.sizes["response"]
-        return cls(values=np.ascontiguousarray(m.values), responses=tuple(str(r) for r in m["response"].values),
+        return cls(values=np.ascontiguousarray(m.values.transpose(1, 2, 3, 0, 4)), responses=tuple(str(r) for r in m["response"].values),
                    periods=np.asarray(m["period"].values, dtype=float), headings=beta,
                    speeds=np.atleast_1d(np.asarray(speeds, dtype=float)), orders=tuple(int(o) for o in orders),
                    units=units)
 
     def moments(self, tp, beta, speed_index) -> np.ndarray:
-        """Interpolated m̂ (response, *shape, order) at peak periods ``tp`` [s] and headings ``beta`` [rad].
+        """Interpolated m̂ (*shape, response, order) at peak periods ``tp`` [s] and headings ``beta`` [rad].
 
         ``tp``, ``beta`` and ``speed_index`` (indices into :attr:`speeds`) broadcast to one shape.
         Periods outside the table's range raise :class:`InputError`.
@@ -105,15 +105,12 @@ class UnitHsTable:
             raise InputError(f"peak period {tp[bad].ravel()[0]:.4g} s is outside the table's {p[0]:.4g}–{p[-1]:.4g} s")
         x = np.interp(np.log(tp), np.log(p), np.arange(p.size))
         i = np.minimum(x.astype(int), p.size - 2)
-        u = x - i
+        u = (x - i)[..., None, None]
         nh = self.headings.size
         y = np.mod(beta, 2 * np.pi) / (2 * np.pi / nh)
         j = np.floor(y).astype(int) % nh
-        v = y - np.floor(y)
+        v = (y - np.floor(y))[..., None, None]
         j1 = (j + 1) % nh
-        t = self.values  # (r, p, h, s, o)
-        out = ((1 - u) * (1 - v))[..., None] * t[:, i, j, speed_index] \
-            + ((1 - u) * v)[..., None] * t[:, i, j1, speed_index] \
-            + (u * (1 - v))[..., None] * t[:, i + 1, j, speed_index] \
-            + (u * v)[..., None] * t[:, i + 1, j1, speed_index]
-        return out
+        rows = self.values  # one contiguous (response, order) block gathered per corner
+        return ((1 - u) * ((1 - v) * rows[i, j, speed_index] + v * rows[i, j1, speed_index])
+                + u * ((1 - v) * rows[i + 1, j, speed_index] + v * rows[i + 1, j1, speed_index]))

@@ -1,0 +1,72 @@
+"""Figures of a voyage study: utilisation over departures, and the route over the hindcast's mean Hs."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def plot_voyage_utilisation(result, path, *, success_rate: float = 0.9) -> Path:
+    """Voyage maximum normalised response per departure (left) and its distribution (right), PNG."""
+    plt = _pyplot()
+    u = result["max_utilisation"].values
+    dep = result["departure"].values
+    fig, (ax, hx) = plt.subplots(1, 2, figsize=(10, 3.6), gridspec_kw={"width_ratios": [3, 1]}, sharey=True,
+                                 layout="constrained")
+    ok = u <= 1.0
+    ax.plot(dep[ok], u[ok], ".", ms=3, color="tab:green", label="success")
+    ax.plot(dep[~ok], u[~ok], ".", ms=3, color="tab:red", label="failure")
+    ax.axhline(1.0, color="k", lw=0.8)
+    design = float(np.quantile(u, success_rate))
+    ax.axhline(design, color="tab:blue", lw=0.8, ls="--", label=f"{100 * success_rate:.0f} % of voyages below")
+    ax.set_xlabel("departure (UTC)")
+    ax.set_ylabel("voyage maximum normalised response [-]")
+    ax.set_title(f"{result.attrs.get('route', '')}: success rate {100 * float(result['success_rate']):.1f} % "
+                 f"of {u.size} voyages", fontsize=10)
+    ax.legend(fontsize=8, loc="upper right")
+    ax.grid(alpha=0.3)
+    hx.hist(u, bins=40, orientation="horizontal", color="0.6")
+    hx.axhline(1.0, color="k", lw=0.8)
+    hx.axhline(design, color="tab:blue", lw=0.8, ls="--")
+    hx.set_xlabel("voyages")
+    fig.savefig(path, dpi=110, metadata={"Software": None})
+    plt.close(fig)
+    return Path(path)
+
+
+def plot_route_map(route, hindcast, path, *, step: float = 3600.0) -> Path:
+    """The route (waypoints and track) over the hindcast's mean Hs on a plate-carrée map, PNG.
+
+    No coastline is drawn (the hindcast's NaN cells, if any, show land); axes are latitude/longitude [deg].
+    """
+    plt = _pyplot()
+    track = route.track(step)
+    mean_hs = hindcast["hs"].mean("time").values
+    fig, ax = plt.subplots(figsize=(8, 4.8), layout="constrained")
+    lon, lat = hindcast["lon"].values, hindcast["lat"].values
+    mesh = ax.pcolormesh(lon, lat, mean_hs, shading="nearest", cmap="Blues")
+    fig.colorbar(mesh, ax=ax, label="mean Hs over the record [m]", shrink=0.85)
+    ax.plot(track["lon_deg"], track["lat_deg"], color="tab:red", lw=1.8, label="route (geodesic legs)")
+    ax.plot(route.waypoints[:, 1], route.waypoints[:, 0], "o", color="tab:red", ms=4)
+    ax.annotate("departure", (route.waypoints[0, 1], route.waypoints[0, 0]), textcoords="offset points",
+                xytext=(5, 5), fontsize=8)
+    ax.annotate("arrival", (route.waypoints[-1, 1], route.waypoints[-1, 0]), textcoords="offset points",
+                xytext=(5, -10), fontsize=8)
+    ax.set_xlabel("longitude [deg]")
+    ax.set_ylabel("latitude [deg]")
+    ax.set_aspect(1.0 / np.cos(np.deg2rad(np.mean(lat))))
+    ax.set_title(f"{route.name}: {route.distance / 1852:.0f} nm, {route.duration / 86400:.1f} days", fontsize=10)
+    ax.legend(fontsize=8, loc="lower left")
+    fig.savefig(path, dpi=110, metadata={"Software": None})
+    plt.close(fig)
+    return Path(path)
