@@ -99,7 +99,7 @@ def _hindcast(checker: Checker, table: dict):
         if not (step > 0 and last >= first):
             raise checker.fail(f"hindcast.synthetic.{key}", s[key], "[first, last, step] with last >= first, step > 0")
         grids.append(np.arange(first, last + step / 2, step))
-    time = np.arange(start, end, np.timedelta64(int(round(s["step_h"] * 3600)), "s"))
+    time = np.arange(start, end, np.timedelta64(round(s["step_h"] * 3600), "s"))
     return canonicalise(synthetic_hindcast(grids[0], grids[1], time, seed=s["seed"]), source="synthetic hindcast")
 
 
@@ -124,7 +124,7 @@ def load_voyage(path) -> VoyageFile:
     last = _time(checker, v["last_departure"], "voyages.last_departure")
     if last < first:
         raise checker.fail("voyages.last_departure", v["last_departure"], "a time at or after first_departure")
-    interval = np.timedelta64(int(round(v["interval_days"] * 86400)), "s")
+    interval = np.timedelta64(round(v["interval_days"] * 86400), "s")
     departures = np.arange(first, last + np.timedelta64(1, "s"), interval)
     design = doc["design"] or checker.table({}, DESIGN, "design")
     if design["return_period_years"] is not None and design["exposure"] is not None:

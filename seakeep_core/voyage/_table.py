@@ -86,7 +86,8 @@ class UnitHsTable:
                             ship_heading=np.mod(-beta, 2 * np.pi), speed=np.asarray(speeds, dtype=float),
                             wave_direction=0.0, spreading=spreading, omega=omega, orders=orders)
         units = tuple(str(u) for u in m["units"].values) if "units" in m.coords else ("",) * m.sizes["response"]
-        return cls(values=np.ascontiguousarray(m.values.transpose(1, 2, 3, 0, 4)), responses=tuple(str(r) for r in m["response"].values),
+        return cls(values=np.ascontiguousarray(m.values.transpose(1, 2, 3, 0, 4)),
+                   responses=tuple(str(r) for r in m["response"].values),
                    periods=np.asarray(m["period"].values, dtype=float), headings=beta,
                    speeds=np.atleast_1d(np.asarray(speeds, dtype=float)), orders=tuple(int(o) for o in orders),
                    units=units)
