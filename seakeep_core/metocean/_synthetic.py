@@ -37,14 +37,12 @@ TM10_OVER_TP_SWELL = 0.9192
 
 
 def _ar1(rng, n_time: int, n_series: int, rho: float) -> np.ndarray:
-    """Unit-variance AR(1) series (n_time, n_series) with lag-one correlation ``rho``."""
+    """Unit-variance stationary AR(1) series (n_time, n_series) with lag-one correlation ``rho``."""
+    from scipy.signal import lfilter
+
     noise = rng.standard_normal((n_time, n_series))
-    out = np.empty_like(noise)
-    out[0] = noise[0]
-    scale = np.sqrt(1.0 - rho**2)
-    for i in range(1, n_time):
-        out[i] = rho * out[i - 1] + scale * noise[i]
-    return out
+    start = rho * rng.standard_normal((1, n_series))  # the state before the first step, already stationary
+    return lfilter([np.sqrt(1.0 - rho**2)], [1.0, -rho], noise, axis=0, zi=start)[0]
 
 
 def _field(rng, t_hours, x, y, *, tau_hours: float, n_waves: int, wavelength_km: tuple[float, float]):

@@ -129,7 +129,7 @@ def _evaluate_chunk(tables, sea, speed_index, criteria, response_index, leg, n_l
 
 
 def simulate(route: Route, hindcast: xr.Dataset, transfers: Sequence[xr.DataArray], pack, *, departures,
-             step: float = 3 * 3600.0, sea_models: dict | None = None, heading_step: float = np.deg2rad(5.0),
+             step: float = 3 * 3600.0, sea_models: dict | None = None, heading_step: float = np.deg2rad(2.5),
              n_periods: int = 48, chunk_size: int = 500, executor=None,
              progress: Callable[[str, int, int], None] | None = None) -> xr.Dataset:
     """Sail ``route`` from every departure through ``hindcast`` and check every criterion of ``pack``.
@@ -177,10 +177,15 @@ def simulate(route: Route, hindcast: xr.Dataset, transfers: Sequence[xr.DataArra
     departures = _departures(departures)
     criteria, _ = as_criteria(pack)
     labels = [str(t.attrs.get("label") or t.name) for t in transfers]
-    response_index = {lab: i for i, lab in enumerate(labels)}
     missing = sorted({c.response for c in criteria} - set(labels))
     if missing:
         raise InputError(f"the criteria name responses {missing} that are not among the transfers {labels}")
+    # tabulate only what the criteria read: their responses and moment orders
+    needed = [lab for lab in labels if any(c.response == lab for c in criteria)]
+    transfers = [transfers[labels.index(lab)] for lab in needed]
+    labels = needed
+    response_index = {lab: i for i, lab in enumerate(labels)}
+    orders = tuple(sorted({int(o) for c in criteria for o in c.required_orders}))
     models = {**default_sea_models(), **(sea_models or {})}
     track = route.track(step)
     times = departures[:, None] + np.round(track["elapsed"]).astype("timedelta64[s]")[None, :]
@@ -211,7 +216,7 @@ def simulate(route: Route, hindcast: xr.Dataset, transfers: Sequence[xr.DataArra
         lo, hi = float(tp.min()), float(tp.max())
         periods = np.geomspace(lo * 0.999, hi * 1.001, n_periods) if hi > lo else np.array([lo * 0.999, lo * 1.001])
         tables[part] = UnitHsTable.build(transfers, spectrum=factory, spreading=model.spreading, periods=periods,
-                                         heading_step=heading_step, speeds=speeds)
+                                         heading_step=heading_step, speeds=speeds, orders=orders)
         sea[part] = (hs, tp, beta)
     chunks = [slice(a, min(a + chunk_size, departures.size)) for a in range(0, departures.size, chunk_size)]
     args = [(tables, {p: tuple(x[sl] for x in v) for p, v in sea.items()}, speed_index, criteria, response_index,

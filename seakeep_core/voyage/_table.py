@@ -4,7 +4,7 @@ A linear response's spectral moments in a parametric sea state scale with Hs²: 
 (SKP's g-table, seed 001 eq. 3.9, extended to every moment order). A voyage meets millions of sea
 states, so :class:`UnitHsTable` computes m̂ once on a grid — one call of the statistics kernel — and
 interpolates it: linearly in ln Tp and periodically-linearly in the relative heading β = θ − ψ. Sea and
-swell add their moments. The interpolation error of the default grid (60 periods 2.5–30 s, 5° headings)
+swell add their moments. The interpolation error of the default grid (48 periods over the range met, 2.5° headings)
 is tested against the direct kernel path in tests/core/voyage/test_table.py.
 """
 
@@ -19,7 +19,7 @@ from ..errors import InputError
 #: default peak-period grid [s] of the tables
 DEFAULT_PERIODS = np.geomspace(2.5, 30.0, 60)
 #: default relative-heading step [rad]
-DEFAULT_HEADING_STEP = np.deg2rad(5.0)
+DEFAULT_HEADING_STEP = np.deg2rad(2.5)
 _REFERENCE_OMEGA = np.geomspace(0.02, 40.0, 8000)
 
 

@@ -4,8 +4,8 @@ Reference: for every departure and every 3-hour sample, the sea state met (wind 
 from the hindcast at the ship's cell and time), built with ``SeaState.from_components`` on the
 transfers' own frequency grid and handed to ``response_moments`` at the ship's heading and speed,
 then each criterion's ``utilisation``. The simulation tabulates moments per unit Hs and
-interpolates them (ln Tp, relative heading); tolerance 1.5 % of the utilisation, the measured
-interpolation + spreading-quadrature error being 0.63 % at most (roll; 0.42 % pitch, 0.21 % acceleration).
+interpolates them (ln Tp, relative heading); tolerance 1 % of the utilisation, the measured
+error being 0.6 % at most (pitch; with 5° heading steps it was 1.7 %: the heading interpolation dominates).
 """
 
 from __future__ import annotations
@@ -58,14 +58,14 @@ def result(route, hindcast, barge_transfers, small_pack):
 
 
 def test_matches_brute_force_loop(result, route, hindcast, barge_transfers, small_pack):
-    """Per departure and criterion, the voyage maximum utilisation equals the brute-force loop within 1.5 %."""
+    """Per departure and criterion, the voyage maximum utilisation equals the brute-force loop within 1 %."""
     import warnings
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", sk.SeakeepWarning)
         expected = _brute_force(route, hindcast, barge_transfers, small_pack, DEPARTURES)
     got = result["criterion_max_utilisation"].values
-    np.testing.assert_allclose(got, expected, rtol=0.015)
+    np.testing.assert_allclose(got, expected, rtol=0.01)
     assert 0.0 < float(result.success_rate) < 1.0, "the case should mix successes and failures"
 
 
