@@ -55,7 +55,7 @@ def plot_route_map(route, hindcast, path, *, step: float = 3600.0) -> Path:
     fig, ax = plt.subplots(figsize=(8, 4.8), layout="constrained")
     lon, lat = hindcast["lon"].values, hindcast["lat"].values
     mesh = ax.pcolormesh(lon, lat, mean_hs, shading="nearest", cmap="Blues")
-    fig.colorbar(mesh, ax=ax, label="mean Hs over the record [m]", shrink=0.85)
+    fig.colorbar(mesh, ax=ax, label="mean Hs over the record [m]", shrink=0.6, pad=0.02)
     ax.plot(track["lon_deg"], track["lat_deg"], color="tab:red", lw=1.8, label="route (geodesic legs)")
     ax.plot(route.waypoints[:, 1], route.waypoints[:, 0], "o", color="tab:red", ms=4)
     ax.annotate("departure", (route.waypoints[0, 1], route.waypoints[0, 0]), textcoords="offset points",
