@@ -35,14 +35,11 @@ def _transfers():
     lc = sk.LoadingCondition(mass=36.9e6, cog=(75.0, 0.0, 11.51), radii_of_gyration=(25.97, 42.12, 38.40),
                              gmt=13.71, gml=303.99, draft=6.0)
     rao = sk.solve_motions(db, lc, damping=[sk.damping("linear", fraction={"roll": 0.10})], speeds=[SPEED])
-    responses = [sk.response("motion", dof=d, label=d) for d in ("heave", "roll", "pitch")]
-    for x in (10.0, 75.0, 140.0):
-        for axis in ("y", "z"):
-            responses.append(sk.response("point_acceleration", point=(x, 0.0, 16.0), axis=axis,
-                                         label=f"acc_{axis}@{x:.0f}"))
-    responses = responses[:9] + [sk.response("point_acceleration", point=(75.0, 20.0, 16.0), axis="x",
-                                             label="acc_x@side")]
-    return [r.transfer(rao) for r in responses]
+    motions = [sk.response("motion", dof=d, label=d) for d in ("heave", "roll", "pitch")]
+    points = [sk.response("point_acceleration", point=(x, 0.0, 16.0), axis=axis, label=f"acc_{axis}@{x:.0f}")
+              for x in (10.0, 75.0, 140.0) for axis in ("y", "z")]
+    side = sk.response("point_acceleration", point=(75.0, 20.0, 16.0), axis="x", label="acc_x@side")
+    return [r.transfer(rao) for r in (*motions, *points, side)]
 
 
 def main() -> None:
