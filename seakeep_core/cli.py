@@ -33,6 +33,8 @@ def _parser() -> argparse.ArgumentParser:
     voy = sub.add_parser("voyage", help="simulate a voyage over a hindcast: success rate and design values")
     voy.add_argument("voyage", type=Path, help="voyage TOML file")
     voy.add_argument("--out", type=Path, default=None, help="output folder (default: <voyage name>-results beside it)")
+    voy.add_argument("--overwrite", action="store_true",
+                     help="replace the output folder even if seakeep did not write it")
     voy.add_argument("--quiet", action="store_true", help="no progress bar")
     sub.add_parser("plugins", help="list the installed plugin components")
     hydro = sub.add_parser("hydro", help="hydrodynamic databases")
@@ -65,13 +67,15 @@ def _cmd_run(args) -> int:
 
 
 def _cmd_voyage(args) -> int:
+    from ._outdir import check_output_directory, default_output_dir
     from .voyage._file import load_voyage
     from .voyage._run import run_voyage
 
+    out = args.out or default_output_dir(args.voyage)
+    check_output_directory(out, overwrite=args.overwrite)  # refuse before loading anything
     vf = load_voyage(args.voyage)
-    out = args.out or vf.file.parent / f"{vf.file.stem}-results"
     bar = ProgressBar(enabled=False if args.quiet else None)
-    files = run_voyage(vf, out, progress=bar)
+    files = run_voyage(vf, out, progress=bar, overwrite=args.overwrite)
     print(f"seakeep: wrote {len(files)} files to {out}")
     for name in files:
         print(f"  {name}")

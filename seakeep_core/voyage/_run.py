@@ -6,18 +6,20 @@ from pathlib import Path
 
 import numpy as np
 
-from ..analysis._output import atomic_directory, write_csv
-from ..analysis._run import _report_units
+from .._columns import report_units
+from .._outdir import output_directory, relative_path
+from ..analysis._output import write_csv
 from ..conventions import ms_to_knots
 from ._design import design_hs, design_responses, route_scatter
 from ._plots import plot_route_map, plot_voyage_utilisation
 from ._simulate import design_values, simulate
 
 
-def run_voyage(vf, out_dir, *, progress=None) -> list[str]:
+def run_voyage(vf, out_dir, *, progress=None, overwrite: bool = False) -> list[str]:
     """Run a checked voyage file (:func:`load_voyage`) and write its results into ``out_dir``.
 
-    Returns the names of the files written. The folder is written atomically (replaced only on success).
+    Returns the names of the files written. The folder follows the rules of ``seakeep run``: written atomically,
+    replacing only a folder seakeep wrote unless ``overwrite`` (docs/analysis-file.md).
     """
     from ..motions import solve_motions
 
@@ -38,7 +40,9 @@ def run_voyage(vf, out_dir, *, progress=None) -> list[str]:
     dhs = design_hs(scatter, return_period_years=vf.design["return_period_years"], exposure=vf.design["exposure"])
     responses = design_responses(transfers, float(dhs["design_hs"]), speed=float(speeds[0]),
                                  factor=vf.design["factor"])
-    with atomic_directory(Path(out_dir)) as tmp:
+    out_dir = Path(out_dir)
+    command = f"seakeep voyage {relative_path(vf.file, out_dir.resolve().parent)}"
+    with output_directory(out_dir, overwrite=overwrite, command=command) as tmp:
         _tables(tmp, result, design, scatter, dhs, responses)
         result.to_netcdf(tmp / "voyages.nc", engine="h5netcdf")
         plot_voyage_utilisation(result, tmp / "voyage_utilisation.png", success_rate=vf.success_rate)
@@ -49,7 +53,7 @@ def run_voyage(vf, out_dir, *, progress=None) -> list[str]:
 
 
 def _edge(values, units):
-    scale, shown = _report_units(units)
+    scale, shown = report_units(units)
     if units == "N·m":
         scale, shown = 1e-6, "MN·m"
     return np.asarray(values, dtype=float) * scale, shown

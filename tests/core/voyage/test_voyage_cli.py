@@ -67,3 +67,16 @@ def test_bad_voyage_files_exit_2_and_write_nothing(tmp_path, capsys, edit, match
     err = capsys.readouterr().err
     assert match in err and "Traceback" not in err
     assert not (tmp_path / "trip-results").exists()
+
+
+def test_voyage_never_replaces_a_folder_it_did_not_write(tmp_path, capsys):
+    """A user's folder in the way: exit 2 before computing, the user's file intact; --overwrite replaces it."""
+    path = _write(tmp_path, VOYAGE)
+    out = tmp_path / "trip-results"
+    out.mkdir()
+    (out / "notes.txt").write_text("mine", encoding="utf-8")
+    assert main(["voyage", str(path), "--quiet"]) == 2
+    assert "seakeep did not write" in capsys.readouterr().err
+    assert (out / "notes.txt").read_text(encoding="utf-8") == "mine"
+    assert main(["voyage", str(path), "--quiet", "--overwrite"]) == 0
+    assert not (out / "notes.txt").exists() and (out / "voyages.csv").is_file()
