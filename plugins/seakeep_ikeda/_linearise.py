@@ -105,10 +105,28 @@ def stochastic_damping(harmonic, omega, *, roll_velocity_std=None, roll_std=None
         B1 + √(8/π)·σ_φ̇·B2 + 3σ_φ̇²·B3 [N·m·s/rad] (≥ 0), shape of ``omega`` broadcast with the
         standard deviations.
     """
+    return stochastic_damping_function(harmonic, omega, fit_amplitudes)(roll_velocity_std, roll_std)
+
+
+def stochastic_damping_function(harmonic, omega, fit_amplitudes=None):
+    """:func:`stochastic_damping` with the amplitude fit done once: returns ``f(roll_velocity_std, roll_std)``.
+
+    The statistics may carry leading batch axes in front of ``omega``'s shape (one σ per sea state).
+    """
     if fit_amplitudes is None:
         fit_amplitudes = np.deg2rad(FIT_AMPLITUDES_DEG)
     phi = np.asarray(fit_amplitudes, dtype=float)
     values = harmonic(phi.reshape((-1,) + (1,) * np.ndim(omega)))
     c0, c1, c2 = fit_amplitude_polynomial(np.broadcast_to(values, (phi.size, *np.shape(values)[1:])), phi)
-    quadratic, cubic = equivalent_amplitudes(omega, roll_velocity_std=roll_velocity_std, roll_std=roll_std)
-    return np.maximum(c0 + c1 * quadratic + c2 * cubic**2, 0.0)
+
+    # B_eq = c0 + c1·(3√(π/8) σ_φ̇/ω) + c2·(2σ_φ̇/ω)² = c0 + σ_φ̇ (k1 + σ_φ̇ k2)
+    k1 = c1 * (EQUIVALENT_AMPLITUDE_FACTOR / np.asarray(omega))
+    k2 = c2 * (CUBIC_AMPLITUDE_FACTOR / np.asarray(omega)) ** 2
+
+    def evaluate(roll_velocity_std=None, roll_std=None):
+        if roll_velocity_std is None:
+            roll_velocity_std = np.asarray(roll_std, dtype=float) * np.asarray(omega)
+        sd = np.asarray(roll_velocity_std, dtype=float)
+        return np.maximum(c0 + sd * (k1 + sd * k2), 0.0)
+
+    return evaluate

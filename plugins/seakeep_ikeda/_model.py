@@ -11,7 +11,7 @@ import seakeep_core
 from seakeep_core import InputError
 
 from ._checks import check_hull, warn_outside_simplified_range
-from ._linearise import FIT_AMPLITUDES_DEG, stochastic_damping
+from ._linearise import FIT_AMPLITUDES_DEG, stochastic_damping, stochastic_damping_function
 from ._sectional import sectional_components
 from ._sections import Sections
 from ._simplified import COMPONENTS, KINEMATIC_VISCOSITY, simplified_components
@@ -234,6 +234,25 @@ class Ikeda(seakeep_core.DampingModel):
         out = np.zeros((*np.broadcast_shapes(np.shape(b44), omega.shape), 6, 6))
         out[..., ROLL, ROLL] = b44
         return out
+
+    def sea_state_damping(self, context):
+        """Roll damping B44 as a function of σ_φ̇ (σ_φ) with the amplitude fit done once for ``context``."""
+        omega = np.asarray(context.omega, dtype=float)
+        self._warn_range(context)
+
+        def viscous(phi):
+            return self.multiplier * self.components(context, phi, self.include)["total"]
+
+        linearised = stochastic_damping_function(viscous, omega, np.deg2rad(self.fit_amplitudes_deg))
+        extra = 0.0
+        if self.wave_damping == "ikeda":
+            wave = self.components(context, np.zeros(()), ("wave",))["wave"]
+            extra = wave - np.asarray(context.radiation_damping)[..., ROLL, ROLL]
+
+        def evaluate(roll_velocity_std, roll_std):
+            return (linearised(roll_velocity_std, roll_std) + extra)[..., None, None]
+
+        return (ROLL,), evaluate
 
     def _warn_range(self, context) -> None:
         """Range warning of the simplified method: hull ratios, and ω̂ at the roll natural frequency."""

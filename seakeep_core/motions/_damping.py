@@ -79,6 +79,40 @@ class DampingModel(Component):
             raise PluginError(f"damping model {self.name!r} returned non-finite damping")
         return out
 
+    def sea_state_damping(self, context: DampingContext):
+        """The damping as a function of sea-state roll statistics on ``context``'s grid (repeated evaluation).
+
+        Stochastic linearisation and self-consistent limiting wave heights evaluate an amplitude-dependent
+        model at many roll statistics on one grid. Returns ``(dofs, evaluate)``: ``dofs`` the indices (0–5)
+        of the DOFs whose rows and columns the damping occupies, and ``evaluate(roll_velocity_std,
+        roll_std)`` → the block ``B[dofs, dofs]`` [SI] of shape ``(*batch, n_omega, n_heading, n_speed,
+        len(dofs), len(dofs))`` for statistics σ_φ̇ [rad/s], σ_φ [rad] of shape ``(*batch, 1 or n_omega,
+        1 or n_heading, n_speed)``. This default calls :meth:`damping` once per batch item; models with a
+        closed form in the statistics (Ikeda) override it to prepare the σ-independent part once.
+        """
+        probe = self.damping(attrs.evolve(context, roll_velocity_std=np.full((1, 1, context.speed.size), 0.05),
+                                          roll_std=np.full((1, 1, context.speed.size), 0.05)))
+        dofs = tuple(int(i) for i in np.flatnonzero(np.any(probe != 0, axis=(0, 1, 2, 3))
+                                                   | np.any(probe != 0, axis=(0, 1, 2, 4))))
+        dofs = dofs or (3,)
+        index = np.ix_(dofs, dofs)
+        outside = np.ones((6, 6), dtype=bool)
+        outside[index] = False
+
+        def evaluate(roll_velocity_std, roll_std):
+            sd, s = np.broadcast_arrays(np.asarray(roll_velocity_std, float), np.asarray(roll_std, float))
+            batch = sd.shape[:-3]
+            blocks = []
+            for a, b in zip(sd.reshape(-1, *sd.shape[-3:]), s.reshape(-1, *s.shape[-3:]), strict=True):
+                full = self.damping(attrs.evolve(context, roll_velocity_std=a, roll_std=b))
+                if np.any(full[..., outside] != 0):
+                    raise PluginError(f"damping model {self.name!r} acts on other degrees of freedom at some roll "
+                                      f"statistics than at others (first seen: {list(dofs)})")
+                blocks.append(full[(..., *index)])
+            return np.stack(blocks).reshape(*batch, *blocks[0].shape)
+
+        return dofs, evaluate
+
     def _damping(self, context: DampingContext) -> np.ndarray:  # pragma: no cover - contract
         raise NotImplementedError
 

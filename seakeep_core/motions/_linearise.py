@@ -2,15 +2,18 @@
 
 For every RAO heading column β_j (taken as the mean relative wave direction) and speed, the
 equivalent linear damping depends on the roll-velocity standard deviation σ_φ̇, which depends
-on the damping: σ_φ̇ = F(σ_φ̇). F is monotonically decreasing (more response → more damping →
-less response), so the fixed point is unique and bracketed by [ε, F(ε)]. It is found for all
-columns at once by a vectorised Illinois (regula falsi) iteration, each step one batched solve.
+on the damping: σ_φ̇ = F(σ_φ̇). In a short-crested sea the spread energy reaches every heading,
+so column j's σ_φ̇ is evaluated with its damping on all headings. F is monotonically decreasing
+(more response → more damping → less response), so the fixed point is unique and bracketed by
+[ε, F(ε)]. It is found for all columns at once by a vectorised Illinois (regula falsi) iteration;
+each step is element-wise: a low-rank update of one factorised solve (:mod:`._lowrank`) and the
+sea state projected once onto the RAO headings (:mod:`._projection`). The converged RAOs come from
+one direct solve with each column's damping at its own statistics.
 """
 
 from __future__ import annotations
 
 import numpy as np
-import xarray as xr
 
 from ..conventions import DOFS
 from ..errors import ConvergenceError, InputError
@@ -35,50 +38,32 @@ def _sea_state_name(sea_state) -> str:
 
 
 class _Linearisation:
+    """σ_φ̇ → σ_φ̇ map of one sea state: column j's damping at its σ_φ̇ on every heading the spread sea reaches.
+
+    The RAO for column j's damping is a low-rank update of one factorised solve (:mod:`._lowrank`) and
+    its roll moments at ship heading ψ_j come from the sea state projected once onto the RAO headings
+    (:mod:`._projection`), so an evaluation is element-wise over (column, ω, heading, speed).
+    """
+
     def __init__(self, system, fixed_damping, models, sea_state):
-        from ..statistics import response_moments
+        from ._lowrank import LowRankSystem
+        from ._projection import SeaProjection
 
-        self.moments = response_moments
-        self.system, self.fixed, self.models, self.sea_state = system, fixed_damping, models, sea_state
-        self.long_crested = np.asarray(sea_state.direction).size == 1
-        self.psi = _mean_direction(sea_state) - system.heading  # ship heading that puts column j at β_j
-        self.ratio = np.ones((system.heading.size, system.speed.size))  # σ_φ / σ_φ̇ from the last solve
+        self.system = system
+        psi = _mean_direction(sea_state) - system.heading  # ship heading that puts column j at β_j
+        self.projection = SeaProjection(system.omega, system.heading, system.speed, sea_state, psi,
+                                        g=system.db.g, water_depth=system.db.water_depth)
+        self.lowrank = LowRankSystem(system, fixed_damping, models)
+        self.ratio = np.ones((system.heading.size, system.speed.size))  # σ_φ / σ_φ̇ from the last evaluation
 
-    def _stats(self, xi, psi) -> np.ndarray:
-        """Roll moments m0, m2 at ship headings ``psi``: shape (n_psi, n_s, 2)."""
-        s = self.system
-        roll = xr.DataArray(xi[..., _ROLL], dims=("omega", "heading", "speed"),
-                            coords={"omega": s.omega, "heading": s.heading, "speed": s.speed})
-        m = self.moments(roll, self.sea_state, ship_heading=psi, speed=s.speed, orders=(0, 2))
-        return np.asarray(m.transpose("ship_heading", "speed", "order").values, dtype=float)
-
-    def _groups(self, sigma_dot: np.ndarray):
-        """(heading columns, σ_φ̇, σ_φ/σ_φ̇, ship headings) per batched solve, shapes broadcastable to the grid.
-
-        Long-crested: one solve, each column with its own σ_φ̇ (only column j sees the sea). Short-crested:
-        one solve per column j with its σ_φ̇ applied to all headings, since the spread energy reaches them.
-        """
-        if self.long_crested:
-            yield slice(None), sigma_dot[None], self.ratio[None], self.psi
-            return
-        for j in range(sigma_dot.shape[0]):
-            yield slice(j, j + 1), sigma_dot[j][None, None, :], self.ratio[j][None, None, :], self.psi[j : j + 1]
-
-    def evaluate(self, sigma_dot: np.ndarray):
-        """σ_φ̇ (n_h, n_s) resulting from damping linearised at ``sigma_dot``, with the RAOs ξ and damping B."""
-        shape = (*self.system.omega_e.shape, 6, 6)
-        xi = np.empty((*self.system.omega_e.shape, 6), dtype=complex)
-        b = np.empty(shape)
-        m = np.empty((*sigma_dot.shape, 2))
-        for columns, sd, ratio, psi in self._groups(sigma_dot):
-            ctx = self.system.context(roll_velocity_std=sd, roll_std=sd * ratio)
-            b_group = np.broadcast_to(self.fixed + sum(model.damping(ctx) for model in self.models), shape)
-            xi_group = self.system.solve(b_group)
-            xi[:, columns], b[:, columns] = xi_group[:, columns], b_group[:, columns]
-            m[columns] = self._stats(xi_group, psi)
+    def evaluate(self, sigma_dot: np.ndarray) -> np.ndarray:
+        """σ_φ̇ (n_h, n_s) resulting from damping linearised at ``sigma_dot`` (n_h, n_s)."""
+        sd = sigma_dot[:, None, None, :]
+        roll = self.lowrank.response(sd, sd * self.ratio[:, None, None, :], dofs=[_ROLL])[..., 0]
+        m = self.projection.moments(roll[None])[0]  # (n_j, n_s, 2)
         sd = np.sqrt(np.maximum(m[..., 1], 0.0))
         self.ratio = np.where(sd > 0, np.sqrt(np.maximum(m[..., 0], 0.0)) / np.where(sd > 0, sd, 1.0), 1.0)
-        return sd, xi, b
+        return sd
 
 
 def solve_fixed_point(evaluate, shape, *, tolerance: float, max_iterations: int):
@@ -127,7 +112,7 @@ def linearise(system, *, fixed_damping, models, sea_state, roll_amplitude, toler
                              info={"damping_models": names, "roll_amplitude": float(roll_amplitude)})
     lin = _Linearisation(system, fixed_damping, models, sea_state)
     shape = (system.heading.size, system.speed.size)
-    sigma, iterations, converged = solve_fixed_point(lambda sd: lin.evaluate(sd)[0], shape,
+    sigma, iterations, converged = solve_fixed_point(lin.evaluate, shape,
                                                      tolerance=tolerance, max_iterations=max_iterations)
     if not np.all(converged):
         j, s = np.argwhere(~converged)[0]
@@ -136,10 +121,14 @@ def linearise(system, *, fixed_damping, models, sea_state, roll_amplitude, toler
             f"state {_sea_state_name(sea_state)} at heading {np.rad2deg(system.heading[j]):.1f} deg, speed "
             f"{system.speed[s]:.3g} m/s (relative tolerance {tolerance}); raise max_iterations or check the "
             "damping model")
-    _, xi, b = lin.evaluate(sigma)
+    lin.evaluate(sigma)  # σ_φ/σ_φ̇ at the converged point
+    roll_std = sigma * lin.ratio
+    # each column at its own statistics: one solve of the whole grid, with the models' own damping()
+    ctx = system.context(roll_velocity_std=sigma[None], roll_std=roll_std[None])
+    b = fixed_damping + sum(model.damping(ctx) for model in models)
+    xi = system.solve(b)
     from ._solve import _damping_array
 
-    roll_std = sigma * lin.ratio
     info = {"damping_models": names, "iterations": int(iterations), "sea_state": _sea_state_name(sea_state),
             "roll_std": roll_std, "roll_velocity_std": sigma}
     return system.to_rao(xi, damping=_damping_array(system, b), info=info)

@@ -87,17 +87,25 @@ class MotionSystem:
                               hydrodb=self.db_speed, mass=self.mass, added_mass=self.added_mass,
                               radiation_damping=self.radiation_damping, stiffness=self.stiffness, **amplitudes)
 
-    def solve(self, additional_damping: np.ndarray | float = 0.0) -> np.ndarray:
-        """RAOs ξ (n_w, n_h, n_s, 6) for additional damping broadcastable to (n_w, n_h, n_s, 6, 6)."""
+    def impedance(self, additional_damping: np.ndarray | float = 0.0) -> np.ndarray:
+        """Z = C − ωe²(M + A) + iωe(B + B_add), shape (n_w, n_h, n_s, 6, 6)."""
         we = self.omega_e[..., None, None]
         z = np.empty(self.added_mass.shape, dtype=complex)
         z.real = self.stiffness - we**2 * (self.mass + self.added_mass)
         z.imag = we * (self.radiation_damping + additional_damping)
+        return z
+
+    def solve_many(self, z: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+        """Z⁻¹ · rhs for right-hand sides ``rhs`` (n_w, n_h, n_s, 6, n_rhs)."""
         try:
-            return np.linalg.solve(z, self.excitation[..., None])[..., 0]
+            return np.linalg.solve(z, rhs)
         except np.linalg.LinAlgError:
             raise InputError("the equations of motion are singular for some frequency; check the mass, "
                              "stiffness and damping") from None
+
+    def solve(self, additional_damping: np.ndarray | float = 0.0) -> np.ndarray:
+        """RAOs ξ (n_w, n_h, n_s, 6) for additional damping broadcastable to (n_w, n_h, n_s, 6, 6)."""
+        return self.solve_many(self.impedance(additional_damping), self.excitation[..., None])[..., 0]
 
     def to_rao(self, xi: np.ndarray, *, damping=None, info=None) -> MotionRAO:
         """Wrap solver output as a :class:`MotionRAO`."""
