@@ -54,6 +54,7 @@ _EXPORTS: dict[str, str] = {
     "ScatterDiagram": ".criteria",
     "load_pack": ".criteria",
     "limiting_hs": ".criteria",
+    "limiting_hs_consistent": ".criteria",
     "operability": ".criteria",
     # factories by plugin name
     "response": ".factories",

@@ -4,11 +4,13 @@
   ``rms``, ``significant``, ``mpe``, ``quantile``, ``probability``, ``event_rate`` (plugins add
   kinds through the ``seakeep_criterion_kinds`` hook).
 * :class:`CriteriaPack`, :func:`load_pack` — named, versioned sets of criteria shipped as TOML.
-* :func:`limiting_hs` — limiting significant wave height per period, heading and speed.
+* :func:`limiting_hs` — limiting significant wave height per period, heading and speed;
+  :func:`limiting_hs_consistent` with the RAO linearised in each limiting sea state.
 * :class:`ScatterDiagram`, :func:`operability` — percentage operability over sea areas.
 * :func:`write_table` and the ``plot_*`` functions (PNG) — outputs.
 """
 
+from ._consistent import limiting_hs_consistent
 from ._criterion import Criterion
 from ._kinds import CORE_KINDS, EventRate, Mpe, Probability, Quantile, Rms, Significant
 from ._limiting import SKP_PERIODS, limiting_hs, steepness_limit
@@ -22,6 +24,7 @@ from ._tables import write_table
 from ._weibull import fit_weibull, weibull_cdf
 
 __all__ = ["CORE_KINDS", "SKP_PERIODS", "CriteriaPack", "Criterion", "EventRate", "Mpe", "Probability", "Quantile",
-           "Rms", "ScatterDiagram", "Significant", "fit_weibull", "limiting_hs", "load_pack", "operability",
+           "Rms", "ScatterDiagram", "Significant", "fit_weibull", "limiting_hs", "limiting_hs_consistent",
+           "load_pack", "operability",
            "plot_limiting_hs", "plot_operability_per_criterion", "plot_operability_vs_heading", "steepness_limit",
            "unit_hs_moments", "weibull_cdf", "write_table"]

@@ -47,6 +47,7 @@ class SeaProjection:
 
     def __init__(self, omega, heading, speed, sea_state, ship_heading, *, g, water_depth, orders=(0, 2),
                  energy_tolerance: float = 1e-3):
+        self.orders = tuple(orders)
         w_sea, direction, variance, _ = sea_state_arrays(sea_state)
         lo, hi, t, inside = omega_weights(omega, w_sea)
         _check_energy_outside(variance, inside, omega, energy_tolerance)
@@ -77,6 +78,14 @@ class SeaProjection:
         shape = (n_b, n_j, heading.size, we.shape[2], len(orders))
         self.power_weights = self._gathered(x, to_power, shape)
         self.cross_weights = self._gathered(x, to_cross, shape)
+        # long-crested with each ship heading on its own column (β_j = θ̄ − ψ_j): keep only k = j
+        off = ~np.eye(heading.size, dtype=bool)
+        self.diagonal = n_j == heading.size and not any(np.any(np.moveaxis(w, 2, -1)[:, off])
+                                                        for w in (self.power_weights, self.cross_weights))
+        if self.diagonal:
+            j = np.arange(n_j)
+            self.power_weights = np.ascontiguousarray(self.power_weights[:, j, :, j].transpose(1, 2, 0, 3, 4))
+            self.cross_weights = np.ascontiguousarray(self.cross_weights[:, j, :, j].transpose(1, 2, 0, 3, 4))
 
     @staticmethod
     def _gathered(x, matrix, shape) -> np.ndarray:
@@ -91,12 +100,22 @@ class SeaProjection:
         (ω, k, U) (length 1 where it is the same for all sea states or ship headings). Returns
         ``[..., b, j, U, order]``.
         """
+        if self.diagonal:  # weights (b, ω, k, U, n): the transfer's column k serves ship heading k
+            if transfer.shape[-4] == 1:
+                diag = transfer[..., 0, :, :, :]
+            else:
+                k = np.arange(transfer.shape[-2])
+                diag = np.moveaxis(transfer[..., k, :, k, :], 0, -2)
+            return self._contract(diag, "...bwku,bwkun->...bkun")
         lead = np.broadcast_shapes(transfer.shape[-5:-3], self.power_weights.shape[:2])
         if transfer.shape[-5:-3] != lead:
             transfer = np.broadcast_to(transfer, (*transfer.shape[:-5], *lead, *transfer.shape[-3:]))
+        return self._contract(transfer, "...bjwku,bjwkun->...bjun")
+
+    def _contract(self, transfer, subscripts) -> np.ndarray:
         re, im = transfer.real, transfer.imag
-        m = np.einsum("...bjwku,bjwkun->...bjun", re * re + im * im, self.power_weights)
+        m = np.einsum(subscripts, re * re + im * im, self.power_weights)
         if transfer.shape[-3] > 1:
             cross = re[..., :-1, :, :] * re[..., 1:, :, :] + im[..., :-1, :, :] * im[..., 1:, :, :]
-            m = m + np.einsum("...bjwku,bjwkun->...bjun", cross, self.cross_weights)
-        return m
+            m = m + np.einsum(subscripts, cross, self.cross_weights)
+        return np.maximum(m, 0.0)  # a sum of squares: clip rounding below zero

@@ -168,6 +168,28 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
     MotionRAO
         dims ``(omega, heading, speed, dof)``, per unit wave amplitude.
     """
+    system, fixed, varying, b_fixed = prepare_system(hydrodb, loading, damping=damping, speeds=speeds,
+                                                     headings=headings, omegas=omegas, speed_method=speed_method)
+    models = _as_models(damping)
+    if not varying:
+        xi = system.solve(b_fixed)
+        return system.to_rao(xi, damping=_damping_array(system, b_fixed) if fixed else None,
+                             info={"damping_models": [m.name for m in models]})
+    from ._linearise import linearise
+
+    return linearise(system, fixed_damping=b_fixed, models=varying, sea_state=sea_state,
+                     roll_amplitude=roll_amplitude, tolerance=tolerance, max_iterations=max_iterations,
+                     all_models=models)
+
+
+def prepare_system(hydrodb, loading, *, damping=(), speeds=(0.0,), headings=None, omegas=None,
+                   speed_method: str = "stf"):
+    """Check the inputs of :func:`solve_motions` and assemble the equations of motion.
+
+    Returns ``(system, fixed_models, varying_models, fixed_damping)``: the :class:`MotionSystem`, the
+    damping models that do not and that do depend on the motion amplitude, and the former's damping
+    [SI] broadcastable to (n_w, n_h, n_s, 6, 6).
+    """
     from ..hydrodb import HydroDB
 
     if not isinstance(hydrodb, HydroDB):
@@ -194,15 +216,7 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
     fixed = [m for m in models if not m.amplitude_dependent]
     varying = [m for m in models if m.amplitude_dependent]
     b_fixed = sum((m.damping(system.context()) for m in fixed), np.zeros((1, 1, 1, 6, 6)))
-    if not varying:
-        xi = system.solve(b_fixed)
-        return system.to_rao(xi, damping=_damping_array(system, b_fixed) if fixed else None,
-                             info={"damping_models": [m.name for m in models]})
-    from ._linearise import linearise
-
-    return linearise(system, fixed_damping=b_fixed, models=varying, sea_state=sea_state,
-                     roll_amplitude=roll_amplitude, tolerance=tolerance, max_iterations=max_iterations,
-                     all_models=models)
+    return system, fixed, varying, b_fixed
 
 
 def _damping_array(system: MotionSystem, b: np.ndarray) -> xr.DataArray:
