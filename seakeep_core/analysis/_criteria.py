@@ -62,8 +62,22 @@ def _limiting_hs(analysis, result, out):
     moments = unit_hs_moments(transfers, periods, spectrum=op.get("spectrum") or "issc", period_kind=period_kind,
                               ship_heading=analysis.ship_headings, speed=analysis.speeds, wave_direction=0.0)
     _write_rms_per_unit_hs(out / "rms_per_unit_hs.csv", moments, period_kind)
-    limiting = limiting_hs(pack, moments, period_kind=period_kind,
-                           steepness_tp_ratio=_tp_ratio(op.get("spectrum") or "issc", period_kind))
+    tp_ratio = _tp_ratio(op.get("spectrum") or "issc", period_kind)
+    limiting = limiting_hs(pack, moments, period_kind=period_kind, steepness_tp_ratio=tp_ratio)
+    sea = result.motions.info.get("sea_state")
+    limiting.attrs["limiting_hs_method"] = ("linear shortcut (RAOs linearised once" +
+                                            (f", in sea state {sea})" if sea else ")"))
+    if any(m.amplitude_dependent for m in analysis.damping):  # the RAO depends on Hs: solve for it
+        from ..criteria import limiting_hs_consistent
+
+        write_table(limiting, out / "limiting_hs_linear_shortcut.csv")
+        result.criteria["limiting_hs_linear_shortcut"] = limiting
+        limiting = limiting_hs_consistent(pack, analysis.responses, analysis.hydrodb, analysis.loading,
+                                          damping=analysis.damping, periods=periods,
+                                          spectrum=op.get("spectrum") or "issc", period_kind=period_kind,
+                                          ship_headings=analysis.ship_headings, speeds=analysis.speeds,
+                                          omegas=analysis.omegas, speed_method=analysis.speed_method,
+                                          steepness_tp_ratio=tp_ratio)
     result.criteria["limiting_hs"] = limiting
     write_table(limiting, out / "limiting_hs.csv")
     if analysis.output["netcdf"]:
@@ -78,7 +92,8 @@ def _limiting_hs(analysis, result, out):
     names, counts = np.unique(governing.astype(str), return_counts=True)
     summary = result.criteria.setdefault("summary", [])
     summary.append("")
-    summary.append(f"limiting Hs ({pack.name}, {period_kind.upper()} {periods.min():g}-{periods.max():g} s): "
+    summary.append(f"limiting Hs ({pack.name}, {period_kind.upper()} {periods.min():g}-{periods.max():g} s, "
+                   f"{limiting.attrs['limiting_hs_method']}): "
                    f"min {float(np.min(limiting['limiting_hs'])):.3g} m; governing criterion share: "
                    + ", ".join(f"{n} {c / governing.size:.0%}" for n, c in zip(names, counts, strict=True)))
 
