@@ -1,7 +1,10 @@
-"""Benchmark: motion RAOs for 100 ω × 37 headings × 6 speeds.
+"""Benchmark: motion RAOs for 100 ω × 37 headings × 6 speeds, and the shipped example's motions step.
 
-Prints the time of the whole `solve_motions` call and its ratio to the batched `numpy.linalg.solve`
-of the same (22 200 × 6 × 6) systems, measured in the same run. Goal: whole call < 0.2 s on 2 cores.
+1. The whole `solve_motions` call on a synthetic database and its ratio to the batched
+   `numpy.linalg.solve` of the same (22 200 × 6 × 6) systems. Goal: whole call < 0.2 s on 2 cores.
+2. The shipped monohull's motions step (Ikeda roll damping stochastically linearised in the
+   short-crested design sea, 60 ω × 48 headings × 3 speeds) and its ratio to one linear solve of the
+   same grid (the damping without its amplitude-dependent model). Goal: < 1 s.
 """
 
 from __future__ import annotations
@@ -54,6 +57,30 @@ def main():
     print(f"batched numpy.linalg.solve alone: {1e3 * t_solve:8.1f} ms")
     print(f"solve_motions (whole call):       {1e3 * t_call:8.1f} ms   ratio {t_call / t_solve:5.1f}x"
           f"   goal < 200 ms: {'met' if t_call < 0.2 else 'NOT met'}")
+    example()
+
+
+def example():
+    """The shipped example's motions step against one linear solve of the same grid."""
+    import warnings
+    from pathlib import Path
+
+    from seakeep_core.analysis import load_analysis
+
+    warnings.simplefilter("ignore", sk.SeakeepWarning)
+    a = load_analysis(Path(__file__).resolve().parents[1] / "examples" / "monohull" / "analysis.toml")
+    sea = a.sea_states[a.linearise_in]
+    common = {"speeds": a.speeds, "headings": a.headings, "omegas": a.omegas, "speed_method": a.speed_method}
+    linear = [d for d in a.damping if not d.amplitude_dependent]
+    t_lin = _best(lambda: sk.solve_motions(a.hydrodb, a.loading, damping=linear, **common), repeat=3)
+    t_sl = _best(lambda: sk.solve_motions(a.hydrodb, a.loading, damping=a.damping, sea_state=sea, **common),
+                 repeat=3)
+    rao = sk.solve_motions(a.hydrodb, a.loading, damping=a.damping, sea_state=sea, **common)
+    shape = " x ".join(str(n) for n in rao.data.shape[:3])
+    print(f"example motions step ({shape}, stochastic linearisation, {rao.info['iterations']} iterations):")
+    print(f"  one linear solve of the same grid: {1e3 * t_lin:8.1f} ms")
+    print(f"  with stochastic linearisation:     {1e3 * t_sl:8.1f} ms   ratio {t_sl / t_lin:5.1f}x"
+          f"   goal < 1 s: {'met' if t_sl < 1.0 else 'NOT met'}")
 
 
 if __name__ == "__main__":
