@@ -134,12 +134,13 @@ class LoadingCondition:
         return out
 
     # -- stability -------------------------------------------------------------------------------
-    def metacentric_heights(self, hydrodb) -> tuple[float, float]:
+    def metacentric_heights(self, hydrodb, *, unchecked=()) -> tuple[float, float]:
         """Effective (fluid) GMT and GML [m] including free-surface corrections.
 
         Solid values come from ``gmt``/``gml`` when given, else from the database hydrostatics
         (attributes ``hydrostatics_gravity`` = ``"excluded"``, or ``"included"`` together with
-        ``hydrostatics_cog``); see ``docs/motions.md``.
+        ``hydrostatics_cog``); see ``docs/motions.md``. GMT (GML) ≤ 0 raises unless ``"roll"``
+        (``"pitch"``) is in ``unchecked`` — a DOF held or stabilised by a restraint, checked by the solver.
         """
         solid = []
         for axis, given, index in (("GMT", self.gmt, 3), ("GML", self.gml, 4)):
@@ -147,11 +148,11 @@ class LoadingCondition:
             solid.append(value)
         gmt = solid[0] - self.free_surface_gmt
         gml = solid[1] - self.free_surface_gml
-        if gmt <= 0:
+        if gmt <= 0 and "roll" not in unchecked:
             raise InputError(f"{self.name}: transverse metacentric height GMT = {gmt:.4g} m (solid "
                              f"{solid[0]:.4g} m minus free-surface correction {self.free_surface_gmt:.4g} m) "
                              "must be > 0: the ship is unstable and linear motions are meaningless")
-        if gml <= 0:
+        if gml <= 0 and "pitch" not in unchecked:
             raise InputError(f"{self.name}: longitudinal metacentric height GML = {gml:.4g} m must be > 0")
         return gmt, gml
 
@@ -176,12 +177,14 @@ class LoadingCondition:
                          f"({ds.attrs.get('source_file', 'in memory')}) does not say whether its hydrostatic "
                          "stiffness includes gravity; give gmt and gml [m] in the loading condition")
 
-    def restoring_matrix(self, hydrodb) -> np.ndarray:
+    def restoring_matrix(self, hydrodb, *, unchecked=()) -> np.ndarray:
         """6×6 restoring matrix for this condition about the database reference point.
 
         Heave and heave–pitch coupling come from the waterplane (database), roll and pitch from
         C44 = ρg∇·GMT and C55 = ρg∇·GML with the effective metacentric heights, and the yaw
         couplings from the COG (C46 = −ρg∇(x_B − x_G) is taken as 0 for a ship in equilibrium).
+        ``unchecked`` names DOFs whose positive stiffness is not required here (see
+        :meth:`metacentric_heights`).
         """
         rho, g = hydrodb.rho, hydrodb.g
         volume = self.ship_mass(rho) / rho
@@ -190,7 +193,7 @@ class LoadingCondition:
             warnings.warn(f"{self.name}: mass corresponds to ∇ = {volume:.6g} m³ but the hydro database was "
                           f"computed for ∇ = {float(db_volume):.6g} m³ (difference > {_FS_TOL:.0%})",
                           SeakeepWarning, stacklevel=3)
-        gmt, gml = self.metacentric_heights(hydrodb)
+        gmt, gml = self.metacentric_heights(hydrodb, unchecked=unchecked)
         c = np.array(hydrodb.dataset["hydrostatic_stiffness"].values, dtype=float)
         out = np.zeros((6, 6))
         out[2, 2] = c[2, 2]
@@ -198,6 +201,6 @@ class LoadingCondition:
         out[2, 4] = out[4, 2] = 0.5 * (c[2, 4] + c[4, 2])
         out[3, 3] = rho * g * volume * gmt
         out[4, 4] = rho * g * volume * gml
-        if out[2, 2] <= 0:
+        if out[2, 2] <= 0 and "heave" not in unchecked:
             raise InputError(f"{self.name}: heave stiffness C33 = {out[2, 2]:.4g} N/m must be > 0")
         return out

@@ -26,12 +26,13 @@ def _default_headings(db) -> np.ndarray:
     return h
 
 
-def natural_periods(loading, db, speed_index: int = 0) -> dict[str, float]:
+def natural_periods(loading, db, speed_index: int = 0, stiffness=None, held=()) -> dict[str, float]:
     """Undamped uncoupled natural periods [s] of heave, roll and pitch, about the centre of gravity.
 
     The added mass is transferred from the reference point R to the COG G (A_G = Tᵀ A_R T with
     T = [[I, −[r]×], [0, I]], r = R − G), so that the rotational inertias do not carry the parallel-axis
     terms of the reference point; ωn solves C_ii = ωn² (M_ii + A_ii(ωn)) with A interpolated in ω.
+    ``stiffness`` (default the loading's restoring) may include external springs; ``held`` DOFs give nan.
     """
     from ._loading import skew
 
@@ -41,11 +42,11 @@ def natural_periods(loading, db, speed_index: int = 0) -> dict[str, float]:
     transfer[:3, 3:] = -skew(db.reference_point - loading.cog)
     a = transfer.T @ ds["added_mass"].values[speed_index] @ transfer
     mass = loading.mass_matrix(loading.cog, db.rho)
-    stiffness = loading.restoring_matrix(db)
+    stiffness = loading.restoring_matrix(db) if stiffness is None else stiffness
     out = {}
     for name in ("heave", "roll", "pitch"):
         i = DOFS.index(name)
-        if stiffness[i, i] <= 0:
+        if stiffness[i, i] <= 0 or i in held:
             out[name] = float("nan")
             continue
         wn = np.sqrt(stiffness[i, i] / (mass[i, i] + a[len(omega_db) // 2, i, i]))
@@ -64,9 +65,12 @@ class MotionSystem:
     Build with :meth:`assemble`; :meth:`solve` takes the additional damping and returns RAOs.
     """
 
-    def __init__(self, db, loading, omega, heading, speed, speed_method="stf"):
+    def __init__(self, db, loading, omega, heading, speed, speed_method="stf", restraints=None):
+        from ._restraints import Restraints
+
         self.db = db
         self.loading = loading
+        self.restraints = Restraints() if restraints is None else restraints
         self.omega, self.heading, self.speed = omega, heading, speed
         dbs = database_at_speeds(db, speed, speed_method)
         self.db_speed = dbs
@@ -74,12 +78,26 @@ class MotionSystem:
         we = encounter_frequency(omega[:, None, None], heading[None, :, None], speed[None, None, :], depth, g)
         self.omega_e = np.where(np.abs(we) < MIN_ENCOUNTER_OMEGA, np.copysign(MIN_ENCOUNTER_OMEGA, we), we)
         self.mass = loading.mass_matrix(db.reference_point, rho)
-        self.stiffness = loading.restoring_matrix(db)
+        self.stiffness = self._stiffness(loading, db)
         self.added_mass, self.radiation_damping, self.report = radiation_at_encounter(dbs, np.abs(self.omega_e))
         self.excitation = excitation_on_grid(dbs, omega, heading, speed)
         if np.linalg.matrix_rank(self.mass) < 6 or np.any(np.linalg.eigvalsh(self.mass) <= 0):
             raise InputError(f"{loading.name}: the 6×6 mass matrix is not positive definite; check mass, "
                              "radii of gyration and inertia")
+
+    def _stiffness(self, loading, db) -> np.ndarray:
+        """Restoring plus external stiffness; a DOF held or sprung need not be hydrostatically stable."""
+        r = self.restraints
+        sprung = [DOFS[i] for i in range(6) if r.stiffness[i, i] > 0]
+        unchecked = (*r.held_names, *sprung)
+        total = loading.restoring_matrix(db, unchecked=unchecked) + r.stiffness
+        for name in ("heave", "roll", "pitch"):
+            i = DOFS.index(name)
+            if name in sprung and i not in r.held and total[i, i] <= 0:
+                raise InputError(f"{loading.name}: {name} stiffness with the external spring C{i + 1}{i + 1} = "
+                                 f"{total[i, i]:.4g} must be > 0 (the restoring is "
+                                 f"{total[i, i] - r.stiffness[i, i]:.4g}); stiffen the spring or hold {name}")
+        return total
 
     def context(self, **amplitudes) -> DampingContext:
         """A damping context on this grid (optionally with roll amplitude / sea-state statistics)."""
@@ -92,13 +110,18 @@ class MotionSystem:
         we = self.omega_e[..., None, None]
         z = np.empty(self.added_mass.shape, dtype=complex)
         z.real = self.stiffness - we**2 * (self.mass + self.added_mass)
-        z.imag = we * (self.radiation_damping + additional_damping)
+        z.imag = we * (self.radiation_damping + additional_damping + self.restraints.damping)
         return z
 
     def solve_many(self, z: np.ndarray, rhs: np.ndarray) -> np.ndarray:
         """Z⁻¹ · rhs for right-hand sides ``rhs`` (n_w, n_h, n_s, 6, n_rhs)."""
+        free = self.restraints.free
         try:
-            return np.linalg.solve(z, rhs)
+            if free.size == 6:
+                return np.linalg.solve(z, rhs)
+            out = np.zeros(rhs.shape, dtype=complex)  # held DOFs do not move
+            out[..., free, :] = np.linalg.solve(z[..., free[:, None], free], rhs[..., free, :])
+            return out
         except np.linalg.LinAlgError:
             raise InputError("the equations of motion are singular for some frequency; check the mass, "
                              "stiffness and damping") from None
@@ -113,13 +136,20 @@ class MotionSystem:
         rao = MotionRAO.from_array(xi, omega=self.omega, heading=self.heading, speed=self.speed,
                                    reference_point=self.db.reference_point, g=self.db.g,
                                    water_depth=self.db.water_depth, rho=self.db.rho,
-                                   natural_periods=natural_periods(self.loading, self.db_speed),
+                                   natural_periods=natural_periods(self.loading, self.db_speed,
+                                                                   stiffness=self.stiffness,
+                                                                   held=self.restraints.held),
                                    damping=damping, info=dict(info or {}))
         for key in ("lpp", "beam", "draft", "displacement_volume"):
             if key in ds.attrs:
                 rao.data.attrs[key] = ds.attrs[key]
+        unchecked = (*self.restraints.held_names,
+                     *(DOFS[i] for i in range(6) if self.restraints.stiffness[i, i] > 0))
         rao.info.update(self.report, loading=self.loading,
-                        gmt_gml=self.loading.metacentric_heights(self.db))
+                        gmt_gml=self.loading.metacentric_heights(self.db, unchecked=unchecked))
+        if self.restraints.held or np.any(self.restraints.stiffness) or np.any(self.restraints.damping):
+            rao.info.update(restrained=self.restraints.held_names, external_stiffness=self.restraints.stiffness,
+                            external_damping=self.restraints.damping)
         return rao
 
 
@@ -136,7 +166,8 @@ def _as_models(damping) -> tuple[DampingModel, ...]:
 
 def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[DampingModel] | DampingModel = (),
                   speeds=(0.0,), headings=None, omegas=None, sea_state=None, roll_amplitude=None,
-                  speed_method: str = "stf", tolerance: float = 1e-4, max_iterations: int = 50) -> MotionRAO:
+                  speed_method: str = "stf", tolerance: float = 1e-4, max_iterations: int = 50,
+                  restrained=(), external_stiffness=None, external_damping=None, external_point=None) -> MotionRAO:
     """Motion RAOs from (−ωe²(M + A(ωe)) + iωe(B(ωe) + B_add) + C) ξ = F(ω, β, U).
 
     Parameters
@@ -162,14 +193,25 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
         Forward-speed approximation for zero-speed databases.
     tolerance, max_iterations
         Convergence control of the stochastic-linearisation loop (relative change of σ_φ̇).
+    restrained : sequence of str
+        DOFs held (``"surge"`` … ``"yaw"``): their RAO is zero and the rest solve the reduced system. A
+        held (or sprung) roll or pitch need not be hydrostatically stable (GMT ≤ 0 of a model held in roll).
+    external_stiffness, external_damping : array_like (6, 6), optional
+        External springs [N/m, N, N·m/rad] and dampers [N·s/m, N·s, N·m·s/rad] (moorings, a test rig)
+        about ``external_point``, transformed to the reference point (see :mod:`._restraints`).
+    external_point : (x, y, z), optional
+        Point [m] the external matrices refer to; default the database reference point.
 
     Returns
     -------
     MotionRAO
         dims ``(omega, heading, speed, dof)``, per unit wave amplitude.
     """
-    system, fixed, varying, b_fixed = prepare_system(hydrodb, loading, damping=damping, speeds=speeds,
-                                                     headings=headings, omegas=omegas, speed_method=speed_method)
+    system, fixed, varying, b_fixed = prepare_system(
+        hydrodb, loading, damping=damping, speeds=speeds, headings=headings, omegas=omegas,
+        speed_method=speed_method, restraints={"restrained": restrained, "external_stiffness": external_stiffness,
+                                               "external_damping": external_damping,
+                                               "external_point": external_point})
     models = _as_models(damping)
     if not varying:
         xi = system.solve(b_fixed)
@@ -183,12 +225,13 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
 
 
 def prepare_system(hydrodb, loading, *, damping=(), speeds=(0.0,), headings=None, omegas=None,
-                   speed_method: str = "stf"):
+                   speed_method: str = "stf", restraints: dict | None = None):
     """Check the inputs of :func:`solve_motions` and assemble the equations of motion.
 
     Returns ``(system, fixed_models, varying_models, fixed_damping)``: the :class:`MotionSystem`, the
     damping models that do not and that do depend on the motion amplitude, and the former's damping
-    [SI] broadcastable to (n_w, n_h, n_s, 6, 6).
+    [SI] broadcastable to (n_w, n_h, n_s, 6, 6). ``restraints`` holds the restraint keywords of
+    :func:`solve_motions`.
     """
     from ..hydrodb import HydroDB
 
@@ -212,7 +255,10 @@ def prepare_system(hydrodb, loading, *, damping=(), speeds=(0.0,), headings=None
             raise InputError(f"omegas must be > 0 rad/s, got {omega.tolist()}")
     if omega.size == 0:
         raise HydroDBError("the hydro database has no frequency > 0")
-    system = MotionSystem(db, loading, omega, heading, speeds, speed_method)
+    from ._restraints import make_restraints
+
+    held = make_restraints(**(restraints or {}), reference_point=db.reference_point)
+    system = MotionSystem(db, loading, omega, heading, speeds, speed_method, held)
     fixed = [m for m in models if not m.amplitude_dependent]
     varying = [m for m in models if m.amplitude_dependent]
     b_fixed = sum((m.damping(system.context()) for m in fixed), np.zeros((1, 1, 1, 6, 6)))
