@@ -167,7 +167,8 @@ def _as_models(damping) -> tuple[DampingModel, ...]:
 def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[DampingModel] | DampingModel = (),
                   speeds=(0.0,), headings=None, omegas=None, sea_state=None, roll_amplitude=None,
                   speed_method: str = "stf", tolerance: float = 1e-4, max_iterations: int = 50,
-                  restrained=(), external_stiffness=None, external_damping=None, external_point=None) -> MotionRAO:
+                  restrained=(), external_stiffness=None, external_damping=None, external_point=None,
+                  refine: bool = True) -> MotionRAO:
     """Motion RAOs from (−ωe²(M + A(ωe)) + iωe(B(ωe) + B_add) + C) ξ = F(ω, β, U).
 
     Parameters
@@ -201,6 +202,11 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
         about ``external_point``, transformed to the reference point (see :mod:`._restraints`).
     external_point : (x, y, z), optional
         Point [m] the external matrices refer to; default the database reference point.
+    refine : bool
+        With the database's grid (``omegas=None``), add frequencies around every resonance (|ωe| = ωn
+        of heave, roll and pitch, at every heading and speed) whose half-power bandwidth the grid resolves
+        with fewer than 4 steps (see :mod:`._resonance`); the result is on the refined grid. Either way a
+        :class:`SeakeepWarning` says when a peak spans fewer than 4 steps of the grid solved on.
 
     Returns
     -------
@@ -211,27 +217,33 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
         hydrodb, loading, damping=damping, speeds=speeds, headings=headings, omegas=omegas,
         speed_method=speed_method, restraints={"restrained": restrained, "external_stiffness": external_stiffness,
                                                "external_damping": external_damping,
-                                               "external_point": external_point})
+                                               "external_point": external_point}, refine=refine)
     models = _as_models(damping)
     if not varying:
         xi = system.solve(b_fixed)
-        return system.to_rao(xi, damping=_damping_array(system, b_fixed) if fixed else None,
-                             info={"damping_models": [m.name for m in models]})
-    from ._linearise import linearise
+        rao = system.to_rao(xi, damping=_damping_array(system, b_fixed) if fixed else None,
+                            info={"damping_models": [m.name for m in models]})
+    else:
+        from ._linearise import linearise
 
-    return linearise(system, fixed_damping=b_fixed, models=varying, sea_state=sea_state,
-                     roll_amplitude=roll_amplitude, tolerance=tolerance, max_iterations=max_iterations,
-                     all_models=models)
+        rao = linearise(system, fixed_damping=b_fixed, models=varying, sea_state=sea_state,
+                        roll_amplitude=roll_amplitude, tolerance=tolerance, max_iterations=max_iterations,
+                        all_models=models)
+    from ._resonance import warn_thin_peaks
+
+    warn_thin_peaks(system, rao.damping.values if rao.damping is not None else b_fixed, rao.data.values,
+                    stacklevel=3)
+    return rao
 
 
 def prepare_system(hydrodb, loading, *, damping=(), speeds=(0.0,), headings=None, omegas=None,
-                   speed_method: str = "stf", restraints: dict | None = None):
+                   speed_method: str = "stf", restraints: dict | None = None, refine: bool = False):
     """Check the inputs of :func:`solve_motions` and assemble the equations of motion.
 
     Returns ``(system, fixed_models, varying_models, fixed_damping)``: the :class:`MotionSystem`, the
     damping models that do not and that do depend on the motion amplitude, and the former's damping
     [SI] broadcastable to (n_w, n_h, n_s, 6, 6). ``restraints`` holds the restraint keywords of
-    :func:`solve_motions`.
+    :func:`solve_motions`; ``refine`` refines the database's grid around resonances (with ``omegas=None``).
     """
     from ..hydrodb import HydroDB
 
@@ -258,11 +270,36 @@ def prepare_system(hydrodb, loading, *, damping=(), speeds=(0.0,), headings=None
     from ._restraints import make_restraints
 
     held = make_restraints(**(restraints or {}), reference_point=db.reference_point)
-    system = MotionSystem(db, loading, omega, heading, speeds, speed_method, held)
     fixed = [m for m in models if not m.amplitude_dependent]
     varying = [m for m in models if m.amplitude_dependent]
+    if refine and omegas is None:
+        omega = _refined(db, loading, omega, heading, speeds, speed_method, held, fixed)
+    system = MotionSystem(db, loading, omega, heading, speeds, speed_method, held)
     b_fixed = sum((m.damping(system.context()) for m in fixed), np.zeros((1, 1, 1, 6, 6)))
     return system, fixed, varying, b_fixed
+
+
+def _refined(db, loading, omega, heading, speeds, speed_method, restraints, fixed) -> np.ndarray:
+    """The grid refined around resonances, from the damping known before the solve (zero-speed probe)."""
+    from ._resonance import refined_grid
+
+    probe = MotionSystem(db, loading, omega, np.array([np.pi / 2]), np.array([0.0]), speed_method, restraints)
+    periods = natural_periods(loading, probe.db_speed, stiffness=probe.stiffness, held=restraints.held)
+    natural = {k: 2 * np.pi / v for k, v in periods.items() if np.isfinite(v)}
+    if not natural:
+        return omega
+    b = probe.radiation_damping[:, 0, 0] + restraints.damping + \
+        sum((m.damping(probe.context())[:, 0, 0] for m in fixed), np.zeros((1, 6, 6)))
+
+    def damping_at(dof, w):
+        return float(np.interp(w, omega, b[:, dof, dof]))
+
+    from ._resonance import _significant
+
+    force = excitation_on_grid(probe.db_speed, omega, heading, np.array([0.0]))  # (w, h, 1, 6): who is excited
+    excited = np.broadcast_to(_significant(force), (heading.size, np.size(speeds), 6))
+    return refined_grid(omega, heading, speeds, natural, damping_at, probe.stiffness, db.water_depth, db.g,
+                        excited=excited)
 
 
 def _damping_array(system: MotionSystem, b: np.ndarray) -> xr.DataArray:

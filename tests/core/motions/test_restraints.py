@@ -38,10 +38,10 @@ def test_held_dofs_are_zero_and_the_rest_is_the_reduced_system():
     Z = C − ω²(M + A) + iω(B + B_add)). Held surge and yaw are zero exactly; the other DOFs agree to 1e-10."""
     db, lc = _coupled_db(), _loading()
     damping = sk.damping("linear", fraction={"roll": 0.05})
-    rao = sk.solve_motions(db, lc, damping=damping, restrained=("surge", "yaw"), headings=HEADING)
+    rao = sk.solve_motions(db, lc, damping=damping, restrained=("surge", "yaw"), headings=HEADING, refine=False)
     assert np.all(rao.data.sel(dof=["surge", "yaw"]).values == 0)
     free = [1, 2, 3, 4]
-    full = sk.solve_motions(db, lc, damping=damping, headings=HEADING)
+    full = sk.solve_motions(db, lc, damping=damping, headings=HEADING, refine=False)
     m = lc.mass_matrix(db.reference_point, db.rho)
     c = lc.restoring_matrix(db)
     a, b = db.dataset["added_mass"].values[0], db.dataset["radiation_damping"].values[0]

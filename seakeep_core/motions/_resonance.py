@@ -1,0 +1,156 @@
+"""Resonances resolved by the solve grid: refine ω around each natural frequency, warn when a peak is thin.
+
+A database's frequency grid (60 points, 0.03 rad/s steps) under-resolves a lightly damped roll peak, whose
+half-power bandwidth is Δωe = 2ζωn with ζ = B ωn / (2C) (B radiation plus additional damping, C the
+stiffness). For every DOF with a natural frequency ωn and every heading and speed, the wave frequencies
+where |ωe(ω)| = ωn (at forward speed in following seas up to three) are the resonances; around each one
+that the grid resolves with fewer than :data:`STEPS_PER_BANDWIDTH` steps, points are added with graded
+spacing, from Δω/8 at the peak (Δω = Δωe / |dωe/dω|) growing by :data:`GROWTH` out to max(3Δω, two grid
+steps). A, B and the excitation are interpolated onto the new points as for any solve grid. The estimate
+uses only the damping known before the solve (radiation and fixed models); amplitude-dependent damping
+widens the peak, so the refinement errs on the fine side. After the solve, :func:`warn_thin_peaks` checks
+every resonance with the damping actually used.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+
+from ..conventions import DOFS, encounter_frequency
+from ..errors import SeakeepWarning
+
+#: a peak is resolved when its half-power bandwidth spans at least this many grid steps
+STEPS_PER_BANDWIDTH = 4
+#: growth factor of the graded spacing away from a peak
+GROWTH = 1.3
+#: at most this many points are added (× the grid size)
+MAX_ADDED = 2
+#: a resonance whose DOF responds (is excited) below this fraction of its largest value is ignored
+NEGLIGIBLE = 1e-2
+_OSCILLATING = ("heave", "roll", "pitch")
+
+
+def resonances(omega, heading, speed, natural_omega: dict, depth: float, g: float):
+    """Wave frequencies [rad/s] with |ωe| = ωn: a list of (dof index, heading index, speed index, ω, dωe/dω)."""
+    fine = np.linspace(omega[0], omega[-1], 40 * omega.size)
+    we = encounter_frequency(fine[:, None, None], heading[None, :, None], speed[None, None, :], depth, g)
+    slope = np.gradient(we, fine, axis=0)
+    out = []
+    for name, wn in natural_omega.items():
+        if not np.isfinite(wn):
+            continue
+        f = np.abs(we) - wn
+        w_idx, h_idx, s_idx = np.nonzero(np.sign(f[:-1]) * np.sign(f[1:]) <= 0)
+        for i, h, s in zip(w_idx, h_idx, s_idx, strict=True):
+            f0, f1 = f[i, h, s], f[i + 1, h, s]
+            if f0 == f1:
+                continue
+            t = f0 / (f0 - f1)
+            root = fine[i] + t * (fine[i + 1] - fine[i])
+            out.append((DOFS.index(name), int(h), int(s), float(root), float(slope[i, h, s])))
+    return out
+
+
+def _bandwidth(damping_ii: float, stiffness_ii: float, wn: float, slope: float) -> float:
+    """Half-power bandwidth in wave frequency [rad/s]: 2ζωn / |dωe/dω| with ζ = B ωn / (2C)."""
+    zeta = damping_ii * wn / (2.0 * stiffness_ii)
+    return 2.0 * zeta * wn / max(abs(slope), 1e-3)
+
+
+def _local_step(omega: np.ndarray, w: float) -> float:
+    i = int(np.clip(np.searchsorted(omega, w), 1, omega.size - 1))
+    return float(omega[i] - omega[i - 1])
+
+
+def _significant(values: np.ndarray) -> np.ndarray:
+    """(w, h, s, 6) amplitudes → (h, s, 6) mask of DOFs that respond somewhere at that heading and speed."""
+    peak = np.abs(values).max(axis=0)
+    return peak > NEGLIGIBLE * np.maximum(peak.max(axis=(0, 1), keepdims=True), 1e-300)
+
+
+def refined_grid(omega, heading, speed, natural_omega, damping_at, stiffness, depth, g,
+                 excited=None) -> np.ndarray:
+    """The grid ``omega`` with graded points added around every under-resolved resonance.
+
+    ``damping_at(dof, w)`` gives the known damping B_ii [SI] at |ωe| = w (radiation plus fixed models);
+    ``excited`` (n_h, n_s, 6) masks the DOFs excited at each heading and speed (default all).
+    """
+    added, spacing = [], []
+    for dof, h, s, root, slope in resonances(omega, heading, speed, natural_omega, depth, g):
+        if excited is not None and not excited[h, s, dof]:
+            continue
+        wn = natural_omega[DOFS[dof]]
+        width = _bandwidth(damping_at(dof, wn), stiffness[dof, dof], wn, slope)
+        step = _local_step(omega, root)
+        if width >= STEPS_PER_BANDWIDTH * step or width <= 1e-9 * wn:  # resolved, or undamped (no finite peak)
+            continue
+        h0 = width / 8.0
+        reach = max(3.0 * width, 2.0 * step)
+        k = np.arange(0, int(np.ceil(np.log(reach * (GROWTH - 1) / h0 + 1) / np.log(GROWTH))) + 1)
+        d = h0 * (GROWTH**k - 1) / (GROWTH - 1)
+        added.append(np.concatenate([root - d[1:], [root], root + d[1:]]))
+        local = h0 * GROWTH ** k  # spacing of the graded points around them
+        spacing.append(np.concatenate([local[1:], [h0], local[1:]]))
+    if not added:
+        return omega
+    x, h = np.concatenate(added), np.concatenate(spacing)
+    inside = (x > omega[0]) & (x < omega[-1])
+    order = np.argsort(x[inside])
+    x, h = x[inside][order], h[inside][order]
+    factor = 0.5
+    kept = _thin(x, factor * h)
+    while kept.size > MAX_ADDED * omega.size:  # too many resonances: coarsen every cluster alike
+        factor *= 1.5
+        kept = _thin(x, factor * h)
+    gap = np.min(np.abs(kept[:, None] - omega[None, :]), axis=1)
+    return np.union1d(omega, kept[gap >= 0.5 * factor * h[np.searchsorted(x, kept)]])
+
+
+def _thin(x: np.ndarray, tol: np.ndarray) -> np.ndarray:
+    """Sorted ``x`` without points closer to the previously kept one than the smaller of their ``tol``."""
+    if x.size == 0:
+        return x
+    out, last = [x[0]], tol[0]
+    for v, t in zip(x[1:], tol[1:], strict=True):
+        if v - out[-1] >= min(t, last):
+            out.append(v)
+            last = t
+    return np.asarray(out)
+
+
+def warn_thin_peaks(system, additional_damping, xi, stacklevel: int = 4) -> None:
+    """SeakeepWarning when a resonance's half-power bandwidth spans fewer than 4 steps of the solve grid.
+
+    Uses the radiation damping and the additional damping actually used at the grid node nearest to each
+    resonance, and the system's stiffness; DOFs that do not respond at that heading and speed (roll in head
+    seas) are skipped. ``xi`` (w, h, s, 6) are the RAOs solved.
+    """
+    from ._solve import natural_periods
+
+    periods = natural_periods(system.loading, system.db_speed, stiffness=system.stiffness,
+                              held=system.restraints.held)
+    natural = {k: 2 * np.pi / v for k, v in periods.items() if k in _OSCILLATING and np.isfinite(v)}
+    b_add = np.broadcast_to(additional_damping, (*system.omega_e.shape, 6, 6))
+    worst = None
+    responds = _significant(xi)
+    for dof, h, s, root, slope in resonances(system.omega, system.heading, system.speed, natural,
+                                             system.db.water_depth, system.db.g):
+        if not responds[h, s, dof]:
+            continue
+        i = int(np.argmin(np.abs(system.omega - root)))
+        b = system.radiation_damping[i, h, s, dof, dof] + b_add[i, h, s, dof, dof] + \
+            system.restraints.damping[dof, dof]
+        wn = natural[DOFS[dof]]
+        width = _bandwidth(b, system.stiffness[dof, dof], wn, slope)
+        steps = width / _local_step(system.omega, root)
+        if steps < STEPS_PER_BANDWIDTH and (worst is None or steps < worst[0]):
+            worst = (steps, DOFS[dof], root, system.heading[h], system.speed[s], width)
+    if worst is not None:
+        steps, name, root, beta, u, width = worst
+        warnings.warn(f"the {name} resonance at ω = {root:.4g} rad/s (heading {np.rad2deg(beta):.4g}°, speed "
+                      f"{u:.4g} m/s) has a half-power bandwidth of {width:.3g} rad/s, only {steps:.2g} steps of the "
+                      f"solve grid (fewer than {STEPS_PER_BANDWIDTH}); the peak and its statistics are "
+                      "under-resolved: keep refine=True or pass a finer omegas=", SeakeepWarning,
+                      stacklevel=stacklevel)
