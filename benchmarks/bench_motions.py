@@ -4,7 +4,8 @@
    `numpy.linalg.solve` of the same (22 200 × 6 × 6) systems. Goal: whole call < 0.2 s on 2 cores.
 2. The shipped monohull's motions step (Ikeda roll damping stochastically linearised in the
    short-crested design sea, 60 ω × 48 headings × 3 speeds) and its ratio to one linear solve of the
-   same grid (the damping without its amplitude-dependent model). Goal: < 1 s.
+   same grid (the damping without its amplitude-dependent model), on the grid refined around the
+   resonances (the default) and on the database's grid. Goal: < 1 s.
 """
 
 from __future__ import annotations
@@ -70,17 +71,21 @@ def example():
     warnings.simplefilter("ignore", sk.SeakeepWarning)
     a = load_analysis(Path(__file__).resolve().parents[1] / "examples" / "monohull" / "analysis.toml")
     sea = a.sea_states[a.linearise_in]
-    common = {"speeds": a.speeds, "headings": a.headings, "omegas": a.omegas, "speed_method": a.speed_method}
+    common = {"speeds": a.speeds, "headings": a.headings, "speed_method": a.speed_method}
     linear = [d for d in a.damping if not d.amplitude_dependent]
-    t_lin = _best(lambda: sk.solve_motions(a.hydrodb, a.loading, damping=linear, **common), repeat=3)
-    t_sl = _best(lambda: sk.solve_motions(a.hydrodb, a.loading, damping=a.damping, sea_state=sea, **common),
-                 repeat=3)
-    rao = sk.solve_motions(a.hydrodb, a.loading, damping=a.damping, sea_state=sea, **common)
-    shape = " x ".join(str(n) for n in rao.data.shape[:3])
-    print(f"example motions step ({shape}, stochastic linearisation, {rao.info['iterations']} iterations):")
-    print(f"  one linear solve of the same grid: {1e3 * t_lin:8.1f} ms")
-    print(f"  with stochastic linearisation:     {1e3 * t_sl:8.1f} ms   ratio {t_sl / t_lin:5.1f}x"
-          f"   goal < 1 s: {'met' if t_sl < 1.0 else 'NOT met'}")
+    for refine in (True, False):
+        rao = sk.solve_motions(a.hydrodb, a.loading, damping=a.damping, sea_state=sea, refine=refine, **common)
+        t_sl = _best(lambda r=refine: sk.solve_motions(a.hydrodb, a.loading, damping=a.damping, sea_state=sea,
+                                                       refine=r, **common), repeat=3)
+        t_lin = _best(lambda o=rao.omega: sk.solve_motions(a.hydrodb, a.loading, damping=linear, omegas=o,
+                                                           refine=False, **common), repeat=3)
+        shape = " x ".join(str(n) for n in rao.data.shape[:3])
+        grid = "refined around resonances" if refine else "database grid, refine=False"
+        print(f"example motions step ({shape}, {grid}; stochastic linearisation, {rao.info['iterations']} "
+              "iterations):")
+        print(f"  one linear solve of the same grid: {1e3 * t_lin:8.1f} ms")
+        print(f"  with stochastic linearisation:     {1e3 * t_sl:8.1f} ms   ratio {t_sl / t_lin:5.1f}x"
+              f"   goal < 1 s: {'met' if t_sl < 1.0 else 'NOT met'}")
 
 
 if __name__ == "__main__":

@@ -40,6 +40,7 @@ class Analysis:
     criteria: Any
     operability: dict | None
     output: dict
+    refine: bool = True
 
 
 def edge_units(params: dict) -> dict:
@@ -175,7 +176,7 @@ def load_analysis(path, *, registry: Registry | None = None) -> Analysis:
                     else float(np.deg2rad(motions["roll_amplitude_deg"])),
                     responses=responses, sea_states=sea_states, ship_headings=ship_headings,
                     duration=float(stats["duration_s"]), criteria=criteria, operability=doc["operability"],
-                    output=output)
+                    output=output, refine=bool(motions["refine"]))
 
 
 def _tables(checker: Checker, value, key: str) -> list:

@@ -74,7 +74,7 @@ def _motions(analysis, result, out):
     result.motions = solve_motions(analysis.hydrodb, analysis.loading, damping=analysis.damping,
                                    speeds=analysis.speeds, headings=analysis.headings, omegas=analysis.omegas,
                                    sea_state=sea, roll_amplitude=analysis.roll_amplitude,
-                                   speed_method=analysis.speed_method)
+                                   speed_method=analysis.speed_method, refine=analysis.refine)
 
 
 def _motion_outputs(analysis, result, out):

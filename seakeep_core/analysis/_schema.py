@@ -39,6 +39,7 @@ MOTIONS = {
     "speed_method": F("string", default="stf", choices=("stf", "encounter")),
     "linearise_in": F("string", help="name of the [[sea_state]] for stochastic linearisation of roll damping"),
     "roll_amplitude_deg": F("number", **POSITIVE, help="roll amplitude for damping linearisation, deg"),
+    "refine": F("bool", default=True, help="refine the database's frequency grid around resonances"),
 }
 COMPONENT = {
     "name": F("string", required=True, help="spectrum name, e.g. 'jonswap'"),

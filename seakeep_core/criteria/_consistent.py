@@ -158,7 +158,7 @@ def limiting_hs_consistent(criteria, responses, hydrodb, loading, *, damping, pe
                            spectrum="issc", period_kind: str = "tp", ship_headings=np.pi, speeds=(0.0,),
                            wave_direction: float = 0.0, omegas=None, speed_method: str = "stf",
                            steepness: float | None = 0.1, steepness_tp_ratio: float | None = None, g: float = 9.81,
-                           tolerance: float = 1e-4, max_iterations: int = 60,
+                           tolerance: float = 1e-4, max_iterations: int = 60, refine: bool = False,
                            progress: Callable[[int, int], None] | None = None) -> xr.Dataset:
     """Limiting significant wave heights with the RAO stochastically linearised in each limiting sea state.
 
@@ -182,8 +182,9 @@ def limiting_hs_consistent(criteria, responses, hydrodb, loading, *, damping, pe
         Ship speeds [m/s].
     wave_direction : float
         Propagation direction of the waves [rad].
-    omegas, speed_method
-        Frequency grid [rad/s] and forward-speed method of the solve (as :func:`solve_motions`).
+    omegas, speed_method, refine
+        Frequency grid [rad/s], forward-speed method and refinement around resonances of the solve (as
+        :func:`solve_motions`); the unit-Hs spectra are integrated on the same grid.
     steepness, steepness_tp_ratio, g
         Wave-steepness limit as in :func:`limiting_hs`.
     tolerance : float
@@ -227,7 +228,8 @@ def limiting_hs_consistent(criteria, responses, hydrodb, loading, *, damping, pe
     if np.any(np.diff(beta[order]) < 1e-9):
         raise InputError(f"ship_headings repeat (modulo 360°): {np.rad2deg(psi).tolist()} deg")
     system, _, varying, b_fixed = prepare_system(hydrodb, loading, damping=damping, speeds=speeds,
-                                                 headings=beta[order], omegas=omegas, speed_method=speed_method)
+                                                 headings=beta[order], omegas=omegas, speed_method=speed_method,
+                                                 refine=refine)
     sea, periods = unit_hs_sea_states(periods, spectrum=spectrum, period_kind=period_kind, omega=system.omega,
                                       wave_direction=float(wave_direction))
     if np.any(np.diff(periods) <= 0):

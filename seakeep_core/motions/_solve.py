@@ -168,7 +168,7 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
                   speeds=(0.0,), headings=None, omegas=None, sea_state=None, roll_amplitude=None,
                   speed_method: str = "stf", tolerance: float = 1e-4, max_iterations: int = 50,
                   restrained=(), external_stiffness=None, external_damping=None, external_point=None,
-                  refine: bool = True) -> MotionRAO:
+                  refine: bool = False) -> MotionRAO:
     """Motion RAOs from (−ωe²(M + A(ωe)) + iωe(B(ωe) + B_add) + C) ξ = F(ω, β, U).
 
     Parameters
@@ -205,7 +205,8 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
     refine : bool
         With the database's grid (``omegas=None``), add frequencies around every resonance (|ωe| = ωn
         of heave, roll and pitch, at every heading and speed) whose half-power bandwidth the grid resolves
-        with fewer than 4 steps (see :mod:`._resonance`); the result is on the refined grid. Either way a
+        with fewer than 4 steps (see :mod:`._resonance`); the result is on the refined grid. Off by default
+        so that RAOs stay on the database's grid (``seakeep run`` turns it on). Either way a
         :class:`SeakeepWarning` says when a peak spans fewer than 4 steps of the grid solved on.
 
     Returns

@@ -52,7 +52,8 @@ def _brute_force(db, lc, damping, responses, crit, period, psi):
 
     def utilisation(hs):
         sea = GridSeaState(unit.omega, unit.direction, unit.variance[0] * hs**2)
-        rao = sk.solve_motions(db, lc, damping=damping, headings=[beta], sea_state=sea, tolerance=1e-10)
+        rao = sk.solve_motions(db, lc, damping=damping, headings=[beta], sea_state=sea, tolerance=1e-10,
+                               refine=False)
         m = sk.response_moments(response.transfer(rao), sea, ship_heading=psi, speed=0.0,
                                 orders=crit.required_orders)
         return float(crit.utilisation({n: m.sel(order=n).values.ravel() for n in crit.required_orders})[0])
@@ -68,7 +69,8 @@ def test_consistent_limits_equal_brute_force_bisection():
     db, lc, damping, responses, criteria = _case()
     psi = np.deg2rad([0.0, 90.0, 120.0])
     ds = sk.limiting_hs_consistent(criteria, responses, db, lc, damping=damping, periods=PERIODS,
-                                   period_kind="tp", ship_headings=psi, speeds=[0.0], tolerance=1e-6)
+                                   period_kind="tp", ship_headings=psi, speeds=[0.0], tolerance=1e-6,
+                                   refine=False)  # the brute force solves on the database grid too
     assert ds.attrs["limiting_hs_method"] == "self-consistent"
     assert set(ds.data_vars) == {"limiting_hs", "governing", "criterion_limiting_hs"}
     for p, period in enumerate(PERIODS):
@@ -88,8 +90,8 @@ def test_linear_damping_reproduces_the_linear_shortcut():
     damping = [sk.damping("linear", fraction={"roll": 0.05})]
     psi = np.deg2rad([60.0, 90.0])
     ds = sk.limiting_hs_consistent(criteria, responses, db, lc, damping=damping, periods=PERIODS,
-                                   period_kind="tp", ship_headings=psi)
-    rao = sk.solve_motions(db, lc, damping=damping)
+                                   period_kind="tp", ship_headings=psi, refine=False)
+    rao = sk.solve_motions(db, lc, damping=damping, refine=False)
     m = sk.criteria.unit_hs_moments([r.transfer(rao) for r in responses], PERIODS, period_kind="tp",
                                     ship_heading=psi, speed=0.0)
     ref = sk.limiting_hs(criteria, m)

@@ -53,7 +53,7 @@ def test_refined_raos_equal_a_database_computed_on_the_fine_grid():
     0.5 %, whereas the unrefined coarse grid is off by more than 3 % and warns that the peak is thin."""
     lc = _loading()
     wn = np.sqrt(C44 / (I44 + A44))
-    refined = sk.solve_motions(_db(COARSE), lc)
+    refined = sk.solve_motions(_db(COARSE), lc, refine=True)
     assert refined.omega.size > COARSE.size and np.all(np.isin(COARSE, refined.omega))
     direct = sk.solve_motions(_db(np.linspace(0.2, 2.0, 4001)), lc, omegas=refined.omega, refine=False)
     np.testing.assert_allclose(refined.data.values, direct.data.values, rtol=1e-12, atol=1e-15)
@@ -74,7 +74,7 @@ def test_refinement_covers_every_encounter_root_at_forward_speed():
     lc = _loading()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", sk.SeakeepWarning)  # zero-speed database: forward speed approximated
-        rao = sk.solve_motions(_db(COARSE), lc, speeds=[5.0])
+        rao = sk.solve_motions(_db(COARSE), lc, speeds=[5.0], refine=True)
     wn = 2 * np.pi / rao.natural_periods["roll"]
     roots = [r for r in resonances(COARSE, rao.heading, rao.speed, {"roll": wn}, np.inf, 9.81)]
     assert len(roots) >= 5  # head, bow-quartering, beam (×2 sides); following-sea roots fall outside 0.2–2 rad/s
@@ -86,13 +86,14 @@ def test_refinement_covers_every_encounter_root_at_forward_speed():
         assert abs(encounter_frequency(root, rao.heading[h], 5.0, np.inf, 9.81)) == pytest.approx(wn, rel=1e-4)
 
 
-def test_refinement_can_be_turned_off_and_explicit_grids_are_kept():
-    """refine=False solves on the database grid; an explicit omegas= grid is solved as given."""
+def test_refinement_is_opt_in_and_explicit_grids_are_kept():
+    """By default (refine=False) the solve is on the database grid, with the warning; an explicit omegas= grid is
+    solved as given even with refine=True."""
     lc = _loading()
     with pytest.warns(sk.SeakeepWarning, match="half-power bandwidth"):
-        rao = sk.solve_motions(_db(COARSE), lc, refine=False)
+        rao = sk.solve_motions(_db(COARSE), lc)
     np.testing.assert_array_equal(rao.omega, COARSE)
     grid = np.linspace(0.3, 1.5, 500)
-    explicit = sk.solve_motions(_db(COARSE), lc, omegas=grid)
+    explicit = sk.solve_motions(_db(COARSE), lc, omegas=grid, refine=True)
     np.testing.assert_array_equal(explicit.omega, grid)
     assert isinstance(explicit.data, xr.DataArray)
