@@ -95,3 +95,26 @@ def test_converged_statistics_are_a_fixed_point_of_the_direct_path(make_db, spre
         assert float(np.sqrt(m2.values.ravel()[0])) == pytest.approx(sigma[j, 0], rel=1e-6)
         # the returned column j is the direct solve at its own statistics
         np.testing.assert_allclose(rao.data.values[:, j], xi[:, j], rtol=1e-6, atol=1e-9 * np.abs(xi).max())
+
+
+def test_ikeda_sea_state_damping_equals_its_damping(repo_root):
+    """Source: the model's own ``damping()`` (stochastic linearisation per call). Ikeda's
+    ``sea_state_damping`` (amplitude polynomial fitted once) gives the same B44 for a batch of statistics to
+    1e-12 relative, and acts on roll only."""
+    import warnings
+
+    from seakeep_core.analysis import load_analysis
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", sk.SeakeepWarning)
+        a = load_analysis(repo_root / "examples" / "monohull" / "analysis.toml")
+        db = a.hydrodb.interp(draft=a.loading.draft)
+        system = MotionSystem(db, a.loading, db.omega[db.omega > 0], np.deg2rad([45.0, 90.0]), np.array([0.0]))
+    ikeda = next(m for m in a.damping if m.amplitude_dependent)
+    dofs, evaluate = ikeda.sea_state_damping(system.context())
+    assert dofs == (3,)
+    sd = np.array([0.005, 0.02, 0.08])[:, None, None, None]
+    block = evaluate(sd, sd / 0.4)
+    for i in range(sd.shape[0]):
+        direct = ikeda.damping(system.context(roll_velocity_std=sd[i], roll_std=sd[i] / 0.4))
+        np.testing.assert_allclose(block[i, ..., 0, 0], direct[..., 3, 3], rtol=1e-12)
