@@ -74,7 +74,6 @@ class _Cells:
         self.lin = lin[resp_index]  # (c, w, k, s, 6)
         self.tolerance, self.max_iterations = tolerance, max_iterations
         self.orders = projection.orders
-        self.iterations = 0
 
     def _roll_std(self, hs, sd, ratio):
         roll = self.lowrank.response(sd[:, :, None], (sd * ratio)[:, :, None], dofs=[_ROLL])[..., 0]
@@ -97,12 +96,11 @@ class _Cells:
                 out, state["ratio"] = self._roll_std(hs, sd, state["ratio"])
                 return out
 
-            sd, iterations, ok = solve_fixed_point(evaluate, hs.shape, tolerance=self.tolerance * 1e-2,
+            sd, _, ok = solve_fixed_point(evaluate, hs.shape, tolerance=self.tolerance * 1e-2,
                                                    max_iterations=self.max_iterations)
             if not np.all(ok):
                 raise ConvergenceError(f"stochastic linearisation did not converge in {self.max_iterations} "
                                        "iterations while computing self-consistent limiting wave heights")
-            self.iterations += iterations
             xi = self.lowrank.response(sd[:, :, None], (sd * state["ratio"])[:, :, None])  # (c, p, w, k, s, 6)
         transfer = self.t0[:, None] + np.einsum("cwksd,cpwksd->cpwks", self.lin, xi)
         m = self.projection.moments(transfer[:, :, None])  # (c, p, k, s, n)
