@@ -56,6 +56,7 @@ _EXPORTS: dict[str, str] = {
     "ScatterDiagram": ".criteria",
     "load_pack": ".criteria",
     "limiting_hs": ".criteria",
+    "limiting_hs_consistent": ".criteria",
     "operability": ".criteria",
     # long-term extremes and SKP curve fits of model tests
     "long_term": ".longterm",

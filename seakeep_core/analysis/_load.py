@@ -44,6 +44,7 @@ class Analysis:
     operability: dict | None
     output: dict
     checks: Any = None  # PhysicalChecks for solve_motions (those the [checks] table allows are off)
+    refine: bool = True
 
 
 def edge_units(params: dict) -> dict:
@@ -181,7 +182,7 @@ def load_analysis(path, *, registry: Registry | None = None) -> Analysis:
                     else float(np.deg2rad(motions["roll_amplitude_deg"])),
                     responses=responses, sea_states=sea_states, ship_headings=ship_headings,
                     duration=float(stats["duration_s"]), criteria=criteria, operability=doc["operability"],
-                    output=output, checks=checks)
+                    output=output, checks=checks, refine=bool(motions["refine"]))
 
 
 def _tables(checker: Checker, value, key: str) -> list:

@@ -88,7 +88,8 @@ def _motions(analysis, result, out):
     result.motions = solve_motions(analysis.hydrodb, analysis.loading, damping=analysis.damping,
                                    speeds=analysis.speeds, headings=analysis.headings, omegas=analysis.omegas,
                                    sea_state=sea, roll_amplitude=analysis.roll_amplitude,
-                                   speed_method=analysis.speed_method, checks=analysis.checks)
+                                   speed_method=analysis.speed_method, checks=analysis.checks,
+                                   refine=analysis.refine)
 
 
 def _motion_outputs(analysis, result, out):

@@ -4,12 +4,14 @@
   ``rms``, ``significant``, ``mpe``, ``quantile``, ``probability``, ``event_rate`` (plugins add
   kinds through the ``seakeep_criterion_kinds`` hook).
 * :class:`CriteriaPack`, :func:`load_pack` — named, versioned sets of criteria shipped as TOML.
-* :func:`limiting_hs` — limiting significant wave height per period, heading and speed.
+* :func:`limiting_hs` — limiting significant wave height per period, heading and speed;
+  :func:`limiting_hs_consistent` with the RAO linearised in each limiting sea state.
 * :class:`ScatterDiagram`, :func:`operability` — percentage operability over sea areas.
 * :func:`design_mpe`, :func:`design_peak_period_range` — design values in a design sea state (0030/ND).
 * :func:`write_table` and the ``plot_*`` functions (PNG) — outputs.
 """
 
+from ._consistent import limiting_hs_consistent
 from ._criterion import Criterion
 from ._design import TP_RANGE_COEFFICIENTS, design_mpe, design_peak_period_range
 from ._kinds import CORE_KINDS, EventRate, Mpe, Probability, Quantile, Rms, Significant
@@ -40,6 +42,7 @@ __all__ = [
            "design_peak_period_range",
            "fit_weibull",
            "limiting_hs",
+           "limiting_hs_consistent",
            "load_pack",
            "operability",
            "plot_limiting_hs",

@@ -29,12 +29,13 @@ def _default_headings(db) -> np.ndarray:
     return h
 
 
-def natural_periods(loading, db, speed_index: int = 0) -> dict[str, float]:
+def natural_periods(loading, db, speed_index: int = 0, stiffness=None, held=()) -> dict[str, float]:
     """Undamped uncoupled natural periods [s] of heave, roll and pitch, about the centre of gravity.
 
     The added mass is transferred from the reference point R to the COG G (A_G = Tᵀ A_R T with
     T = [[I, −[r]×], [0, I]], r = R − G), so that the rotational inertias do not carry the parallel-axis
     terms of the reference point; ωn solves C_ii = ωn² (M_ii + A_ii(ωn)) with A interpolated in ω.
+    ``stiffness`` (default the loading's restoring) may include external springs; ``held`` DOFs give nan.
     """
     from ._loading import skew
 
@@ -44,11 +45,11 @@ def natural_periods(loading, db, speed_index: int = 0) -> dict[str, float]:
     transfer[:3, 3:] = -skew(db.reference_point - loading.cog)
     a = transfer.T @ ds["added_mass"].values[speed_index] @ transfer
     mass = loading.mass_matrix(loading.cog, db.rho)
-    stiffness = loading.restoring_matrix(db)
+    stiffness = loading.restoring_matrix(db) if stiffness is None else stiffness
     out = {}
     for name in ("heave", "roll", "pitch"):
         i = DOFS.index(name)
-        if stiffness[i, i] <= 0:
+        if stiffness[i, i] <= 0 or i in held:
             out[name] = float("nan")
             continue
         wn = np.sqrt(stiffness[i, i] / (mass[i, i] + a[len(omega_db) // 2, i, i]))
@@ -67,9 +68,12 @@ class MotionSystem:
     Build with :meth:`assemble`; :meth:`solve` takes the additional damping and returns RAOs.
     """
 
-    def __init__(self, db, loading, omega, heading, speed, speed_method="stf"):
+    def __init__(self, db, loading, omega, heading, speed, speed_method="stf", restraints=None):
+        from ._restraints import Restraints
+
         self.db = db
         self.loading = loading
+        self.restraints = Restraints() if restraints is None else restraints
         self.omega, self.heading, self.speed = omega, heading, speed
         dbs = database_at_speeds(db, speed, speed_method)
         self.db_speed = dbs
@@ -77,12 +81,26 @@ class MotionSystem:
         we = encounter_frequency(omega[:, None, None], heading[None, :, None], speed[None, None, :], depth, g)
         self.omega_e = np.where(np.abs(we) < MIN_ENCOUNTER_OMEGA, np.copysign(MIN_ENCOUNTER_OMEGA, we), we)
         self.mass = loading.mass_matrix(db.reference_point, rho)
-        self.stiffness = loading.restoring_matrix(db)
+        self.stiffness = self._stiffness(loading, db)
         self.added_mass, self.radiation_damping, self.report = radiation_at_encounter(dbs, np.abs(self.omega_e))
         self.excitation = excitation_on_grid(dbs, omega, heading, speed)
         if np.linalg.matrix_rank(self.mass) < 6 or np.any(np.linalg.eigvalsh(self.mass) <= 0):
             raise InputError(f"{loading.name}: the 6×6 mass matrix is not positive definite; check mass, "
                              "radii of gyration and inertia")
+
+    def _stiffness(self, loading, db) -> np.ndarray:
+        """Restoring plus external stiffness; a DOF held or sprung need not be hydrostatically stable."""
+        r = self.restraints
+        sprung = [DOFS[i] for i in range(6) if r.stiffness[i, i] > 0]
+        unchecked = (*r.held_names, *sprung)
+        total = loading.restoring_matrix(db, unchecked=unchecked) + r.stiffness
+        for name in ("heave", "roll", "pitch"):
+            i = DOFS.index(name)
+            if name in sprung and i not in r.held and total[i, i] <= 0:
+                raise InputError(f"{loading.name}: {name} stiffness with the external spring C{i + 1}{i + 1} = "
+                                 f"{total[i, i]:.4g} must be > 0 (the restoring is "
+                                 f"{total[i, i] - r.stiffness[i, i]:.4g}); stiffen the spring or hold {name}")
+        return total
 
     def context(self, **amplitudes) -> DampingContext:
         """A damping context on this grid (optionally with roll amplitude / sea-state statistics)."""
@@ -90,17 +108,30 @@ class MotionSystem:
                               hydrodb=self.db_speed, mass=self.mass, added_mass=self.added_mass,
                               radiation_damping=self.radiation_damping, stiffness=self.stiffness, **amplitudes)
 
-    def solve(self, additional_damping: np.ndarray | float = 0.0) -> np.ndarray:
-        """RAOs ξ (n_w, n_h, n_s, 6) for additional damping broadcastable to (n_w, n_h, n_s, 6, 6)."""
+    def impedance(self, additional_damping: np.ndarray | float = 0.0) -> np.ndarray:
+        """Z = C − ωe²(M + A) + iωe(B + B_add), shape (n_w, n_h, n_s, 6, 6)."""
         we = self.omega_e[..., None, None]
         z = np.empty(self.added_mass.shape, dtype=complex)
         z.real = self.stiffness - we**2 * (self.mass + self.added_mass)
-        z.imag = we * (self.radiation_damping + additional_damping)
+        z.imag = we * (self.radiation_damping + additional_damping + self.restraints.damping)
+        return z
+
+    def solve_many(self, z: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+        """Z⁻¹ · rhs for right-hand sides ``rhs`` (n_w, n_h, n_s, 6, n_rhs)."""
+        free = self.restraints.free
         try:
-            return np.linalg.solve(z, self.excitation[..., None])[..., 0]
+            if free.size == 6:
+                return np.linalg.solve(z, rhs)
+            out = np.zeros(rhs.shape, dtype=complex)  # held DOFs do not move
+            out[..., free, :] = np.linalg.solve(z[..., free[:, None], free], rhs[..., free, :])
+            return out
         except np.linalg.LinAlgError:
             raise InputError("the equations of motion are singular for some frequency; check the mass, "
                              "stiffness and damping") from None
+
+    def solve(self, additional_damping: np.ndarray | float = 0.0) -> np.ndarray:
+        """RAOs ξ (n_w, n_h, n_s, 6) for additional damping broadcastable to (n_w, n_h, n_s, 6, 6)."""
+        return self.solve_many(self.impedance(additional_damping), self.excitation[..., None])[..., 0]
 
     def to_rao(self, xi: np.ndarray, *, damping=None, info=None) -> MotionRAO:
         """Wrap solver output as a :class:`MotionRAO`."""
@@ -108,13 +139,20 @@ class MotionSystem:
         rao = MotionRAO.from_array(xi, omega=self.omega, heading=self.heading, speed=self.speed,
                                    reference_point=self.db.reference_point, g=self.db.g,
                                    water_depth=self.db.water_depth, rho=self.db.rho,
-                                   natural_periods=natural_periods(self.loading, self.db_speed),
+                                   natural_periods=natural_periods(self.loading, self.db_speed,
+                                                                   stiffness=self.stiffness,
+                                                                   held=self.restraints.held),
                                    damping=damping, info=dict(info or {}))
         for key in ("lpp", "beam", "draft", "displacement_volume"):
             if key in ds.attrs:
                 rao.data.attrs[key] = ds.attrs[key]
+        unchecked = (*self.restraints.held_names,
+                     *(DOFS[i] for i in range(6) if self.restraints.stiffness[i, i] > 0))
         rao.info.update(self.report, loading=self.loading,
-                        gmt_gml=self.loading.metacentric_heights(self.db))
+                        gmt_gml=self.loading.metacentric_heights(self.db, unchecked=unchecked))
+        if self.restraints.held or np.any(self.restraints.stiffness) or np.any(self.restraints.damping):
+            rao.info.update(restrained=self.restraints.held_names, external_stiffness=self.restraints.stiffness,
+                            external_damping=self.restraints.damping)
         return rao
 
 
@@ -133,7 +171,8 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
                   speeds=None, headings=None, omegas=None, sea_state=None, roll_amplitude=None,
                   speed_method: str = "stf", tolerance: float = 1e-4, max_iterations: int = 50,
                   speeds_kn=None, headings_deg=None, roll_amplitude_deg=None,
-                  checks: PhysicalChecks | None = DEFAULT_CHECKS) -> MotionRAO:
+                  checks: PhysicalChecks | None = DEFAULT_CHECKS, restrained=(), external_stiffness=None,
+                  external_damping=None, external_point=None, refine: bool = False) -> MotionRAO:
     """Motion RAOs from (−ωe²(M + A(ωe)) + iωe(B(ωe) + B_add) + C) ξ = F(ω, β, U).
 
     Parameters
@@ -166,6 +205,20 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
     checks : PhysicalChecks or None
         Plausibility of the loading condition against the database (displacement, natural periods,
         block coefficient; docs/motions.md); ``None`` skips them.
+    restrained : sequence of str
+        DOFs held (``"surge"`` … ``"yaw"``): their RAO is zero and the rest solve the reduced system. A
+        held (or sprung) roll or pitch need not be hydrostatically stable (GMT ≤ 0 of a model held in roll).
+    external_stiffness, external_damping : array_like (6, 6), optional
+        External springs [N/m, N, N·m/rad] and dampers [N·s/m, N·s, N·m·s/rad] (moorings, a test rig)
+        about ``external_point``, transformed to the reference point (see :mod:`._restraints`).
+    external_point : (x, y, z), optional
+        Point [m] the external matrices refer to; default the database reference point.
+    refine : bool
+        With the database's grid (``omegas=None``), add frequencies around every resonance (|ωe| = ωn
+        of heave, roll and pitch, at every heading and speed) whose half-power bandwidth the grid resolves
+        with fewer than 4 steps (see :mod:`._resonance`); the result is on the refined grid. Off by default
+        so that RAOs stay on the database's grid (``seakeep run`` turns it on). Either way a
+        :class:`SeakeepWarning` says when a peak spans fewer than 4 steps of the grid solved on.
 
     Returns
     -------
@@ -180,6 +233,49 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
         given, repeated or non-finite values, negative speeds, or a loading condition that fails
         ``checks``.
     """
+    speeds = grid_argument("speeds_kn" if speeds_kn is not None else "speeds",
+                           speed_argument("speeds", speeds, speeds_kn, default=0.0),
+                           tolerance=SPEED_TOLERANCE, unit="m/s")
+    if headings is not None or headings_deg is not None:
+        headings = grid_argument("headings_deg" if headings_deg is not None else "headings",
+                                 angle_argument("headings", headings, headings_deg), tolerance=1e-9,
+                                 unit="rad", periodic=True)
+    roll_amplitude = None if roll_amplitude is None and roll_amplitude_deg is None else \
+        angle_argument("roll_amplitude", roll_amplitude, roll_amplitude_deg)
+    system, fixed, varying, b_fixed = prepare_system(
+        hydrodb, loading, damping=damping, speeds=speeds, headings=headings, omegas=omegas,
+        speed_method=speed_method, restraints={"restrained": restrained, "external_stiffness": external_stiffness,
+                                               "external_damping": external_damping,
+                                               "external_point": external_point}, refine=refine, checks=checks)
+    models = _as_models(damping)
+    if not varying:
+        xi = system.solve(b_fixed)
+        rao = system.to_rao(xi, damping=_damping_array(system, b_fixed) if fixed else None,
+                            info={"damping_models": [m.name for m in models]})
+    else:
+        from ._linearise import linearise
+
+        rao = linearise(system, fixed_damping=b_fixed, models=varying, sea_state=sea_state,
+                        roll_amplitude=roll_amplitude, tolerance=tolerance, max_iterations=max_iterations,
+                        all_models=models)
+    from ._resonance import warn_thin_peaks
+
+    warn_thin_peaks(system, rao.damping.values if rao.damping is not None else b_fixed, rao.data.values,
+                    stacklevel=3)
+    return rao
+
+
+def prepare_system(hydrodb, loading, *, damping=(), speeds=(0.0,), headings=None, omegas=None,
+                   speed_method: str = "stf", restraints: dict | None = None, refine: bool = False,
+                   checks: PhysicalChecks | None = None):
+    """Check the inputs of :func:`solve_motions` and assemble the equations of motion.
+
+    Returns ``(system, fixed_models, varying_models, fixed_damping)``: the :class:`MotionSystem`, the
+    damping models that do not and that do depend on the motion amplitude, and the former's damping
+    [SI] broadcastable to (n_w, n_h, n_s, 6, 6). ``restraints`` holds the restraint keywords of
+    :func:`solve_motions`; ``refine`` refines the database's grid around resonances (with ``omegas=None``);
+    ``checks`` are enforced on the loading condition against the database (None: not checked here).
+    """
     from ..hydrodb import HydroDB
 
     if not isinstance(hydrodb, HydroDB):
@@ -190,17 +286,10 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
     db = hydrodb
     if loading.draft is not None:
         db = db.interp(draft=loading.draft)
-    speeds = grid_argument("speeds_kn" if speeds_kn is not None else "speeds",
-                           speed_argument("speeds", speeds, speeds_kn, default=0.0),
-                           tolerance=SPEED_TOLERANCE, unit="m/s")
-    if headings is None and headings_deg is None:
-        heading = _default_headings(db)
-    else:
-        heading = grid_argument("headings_deg" if headings_deg is not None else "headings",
-                                angle_argument("headings", headings, headings_deg), tolerance=1e-9,
-                                unit="rad", periodic=True)
-    roll_amplitude = None if roll_amplitude is None and roll_amplitude_deg is None else \
-        angle_argument("roll_amplitude", roll_amplitude, roll_amplitude_deg)
+    speeds = finite_array("speeds [m/s]", speeds, ndim=1)
+    if np.any(speeds < 0):
+        raise InputError(f"speeds must be >= 0 m/s, got {speeds.tolist()}")
+    heading = _default_headings(db) if headings is None else finite_array("headings [rad]", headings, ndim=1)
     if omegas is None:
         omega = db.omega[db.omega > 0]
     else:
@@ -212,19 +301,39 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
         raise HydroDBError("the hydro database has no frequency > 0")
     if checks is not None:
         checks.enforce(loading, db)
-    system = MotionSystem(db, loading, omega, heading, speeds, speed_method)
+    from ._restraints import make_restraints
+
+    held = make_restraints(**(restraints or {}), reference_point=db.reference_point)
     fixed = [m for m in models if not m.amplitude_dependent]
     varying = [m for m in models if m.amplitude_dependent]
+    if refine and omegas is None:
+        omega = _refined(db, loading, omega, heading, speeds, speed_method, held, fixed)
+    system = MotionSystem(db, loading, omega, heading, speeds, speed_method, held)
     b_fixed = sum((m.damping(system.context()) for m in fixed), np.zeros((1, 1, 1, 6, 6)))
-    if not varying:
-        xi = system.solve(b_fixed)
-        return system.to_rao(xi, damping=_damping_array(system, b_fixed) if fixed else None,
-                             info={"damping_models": [m.name for m in models]})
-    from ._linearise import linearise
+    return system, fixed, varying, b_fixed
 
-    return linearise(system, fixed_damping=b_fixed, models=varying, sea_state=sea_state,
-                     roll_amplitude=roll_amplitude, tolerance=tolerance, max_iterations=max_iterations,
-                     all_models=models)
+
+def _refined(db, loading, omega, heading, speeds, speed_method, restraints, fixed) -> np.ndarray:
+    """The grid refined around resonances, from the damping known before the solve (zero-speed probe)."""
+    from ._resonance import refined_grid
+
+    probe = MotionSystem(db, loading, omega, np.array([np.pi / 2]), np.array([0.0]), speed_method, restraints)
+    periods = natural_periods(loading, probe.db_speed, stiffness=probe.stiffness, held=restraints.held)
+    natural = {k: 2 * np.pi / v for k, v in periods.items() if np.isfinite(v)}
+    if not natural:
+        return omega
+    b = probe.radiation_damping[:, 0, 0] + restraints.damping + \
+        sum((m.damping(probe.context())[:, 0, 0] for m in fixed), np.zeros((1, 6, 6)))
+
+    def damping_at(dof, w):
+        return float(np.interp(w, omega, b[:, dof, dof]))
+
+    from ._resonance import _significant
+
+    force = excitation_on_grid(probe.db_speed, omega, heading, np.array([0.0]))  # (w, h, 1, 6): who is excited
+    excited = np.broadcast_to(_significant(force), (heading.size, np.size(speeds), 6))
+    return refined_grid(omega, heading, speeds, natural, damping_at, probe.stiffness, db.water_depth, db.g,
+                        excited=excited)
 
 
 def _damping_array(system: MotionSystem, b: np.ndarray) -> xr.DataArray:
