@@ -88,10 +88,12 @@ class PhysicalChecks:
         return cls(displacement_tolerance=None, roll_period=None, heave_period=None, pitch_period=None,
                    block_coefficient=None)
 
-    def findings(self, loading, hydrodb) -> list[Finding]:
+    def findings(self, loading, hydrodb, *, held=()) -> list[Finding]:
         """Every failed check of ``loading`` against ``hydrodb`` (already at the loading's draft).
 
         A displacement mismatch is reported alone: the natural periods and Cb follow from the mass.
+        ``held`` names DOFs a restraint holds (``solve_motions(restrained=...)``): no natural period is
+        checked for them, and their stiffness may be ≤ 0 (a model held in roll).
         """
         out = []
         volume = loading.ship_mass(hydrodb.rho) / hydrodb.rho
@@ -107,7 +109,7 @@ class PhysicalChecks:
                                    f"{self.displacement_tolerance:.0%} off{_unit_hint(ratio, given)})",
                                    "displacement_tolerance"))
                 return out  # periods and Cb follow from the wrong mass: fix it first
-        out.extend(self._period_findings(loading, hydrodb))
+        out.extend(self._period_findings(loading, hydrodb, held))
         cb = None if self.block_coefficient is None else self._block_coefficient(loading, hydrodb, volume)
         if cb is not None and not _inside(cb, self.block_coefficient, slack=0.01):
             lo, hi = self.block_coefficient
@@ -116,9 +118,9 @@ class PhysicalChecks:
                                f"{lo:g}–{hi:g}", "block_coefficient"))
         return out
 
-    def enforce(self, loading, hydrodb) -> None:
+    def enforce(self, loading, hydrodb, *, held=()) -> None:
         """Raise :class:`InputError` listing every failed check (API wording; the analysis loader rewords)."""
-        found = self.findings(loading, hydrodb)
+        found = self.findings(loading, hydrodb, held=held)
         if found:
             lines = [f"{loading.name}: the loading condition is physically inconsistent with the hydro "
                      "database:"]
@@ -126,14 +128,19 @@ class PhysicalChecks:
                       f"checks=PhysicalChecks({f.override}=...) (or None to switch this check off)" for f in found]
             raise InputError("\n".join(lines))
 
-    def _period_findings(self, loading, hydrodb) -> list[Finding]:
+    def _period_findings(self, loading, hydrodb, held=()) -> list[Finding]:
         from ._solve import natural_periods
 
         bands = {"roll": self.roll_period, "heave": self.heave_period, "pitch": self.pitch_period}
+        bands = {dof: band for dof, band in bands.items() if dof not in held}
         if all(b is None for b in bands.values()):
             return []
-        periods = natural_periods(loading, hydrodb)
-        gmt, gml = loading.metacentric_heights(hydrodb)
+        unchecked = tuple(d for d in ("roll", "pitch") if d in held)
+        from ..conventions import DOFS
+
+        periods = natural_periods(loading, hydrodb, stiffness=loading.restoring_matrix(hydrodb, unchecked=unchecked),
+                                  held=tuple(DOFS.index(d) for d in held))
+        gmt, gml = loading.metacentric_heights(hydrodb, unchecked=unchecked)
         cause = {"roll": f"GMT = {gmt:.4g} m and kxx (radii_of_gyration[0] or inertia)",
                  "heave": "the mass and the database's waterplane",
                  "pitch": f"GML = {gml:.4g} m and kyy (radii_of_gyration[1] or inertia)"}

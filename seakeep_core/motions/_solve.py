@@ -299,11 +299,11 @@ def prepare_system(hydrodb, loading, *, damping=(), speeds=(0.0,), headings=None
         omega = grid_argument("omegas", omega, tolerance=0.0, unit="rad/s")
     if omega.size == 0:
         raise HydroDBError("the hydro database has no frequency > 0")
-    if checks is not None:
-        checks.enforce(loading, db)
     from ._restraints import make_restraints
 
     held = make_restraints(**(restraints or {}), reference_point=db.reference_point)
+    if checks is not None:
+        checks.enforce(loading, db, held=held.held_names)
     fixed = [m for m in models if not m.amplitude_dependent]
     varying = [m for m in models if m.amplitude_dependent]
     if refine and omegas is None:

@@ -1,4 +1,8 @@
-"""Restrained degrees of freedom and external springs/dampers in solve_motions."""
+"""Restrained degrees of freedom and external springs/dampers in solve_motions.
+
+The systems are synthetic (constant coefficients, a 44 s roll period), so the plausibility checks of a
+real ship are off (``checks=None``) except where a test says otherwise.
+"""
 
 from __future__ import annotations
 
@@ -38,10 +42,11 @@ def test_held_dofs_are_zero_and_the_rest_is_the_reduced_system():
     Z = C − ω²(M + A) + iω(B + B_add)). Held surge and yaw are zero exactly; the other DOFs agree to 1e-10."""
     db, lc = _coupled_db(), _loading()
     damping = sk.damping("linear", fraction={"roll": 0.05})
-    rao = sk.solve_motions(db, lc, damping=damping, restrained=("surge", "yaw"), headings=HEADING, refine=False)
+    rao = sk.solve_motions(db, lc, damping=damping, restrained=("surge", "yaw"), headings=HEADING, refine=False,
+                           checks=None)
     assert np.all(rao.data.sel(dof=["surge", "yaw"]).values == 0)
     free = [1, 2, 3, 4]
-    full = sk.solve_motions(db, lc, damping=damping, headings=HEADING, refine=False)
+    full = sk.solve_motions(db, lc, damping=damping, headings=HEADING, refine=False, checks=None)
     m = lc.mass_matrix(db.reference_point, db.rho)
     c = lc.restoring_matrix(db)
     a, b = db.dataset["added_mass"].values[0], db.dataset["radiation_damping"].values[0]
@@ -60,12 +65,12 @@ def test_stiff_spring_converges_to_the_held_case():
     """Source: the held case. A surge spring k about the reference point gives surge → 0 as 1/k and the other
     DOFs → the held solution: at k = 1e13 N/m within 1e-5 relative of the largest RAO, and closer than at 1e10."""
     db, lc = _coupled_db(), _loading()
-    held = sk.solve_motions(db, lc, restrained=("surge",)).data.values
+    held = sk.solve_motions(db, lc, restrained=("surge",), checks=None).data.values
     errors = []
     for k in (1e10, 1e13):
         spring = np.zeros((6, 6))
         spring[0, 0] = k
-        sprung = sk.solve_motions(db, lc, external_stiffness=spring).data.values
+        sprung = sk.solve_motions(db, lc, external_stiffness=spring, checks=None).data.values
         errors.append(np.abs(sprung - held).max() / np.abs(held).max())
     assert errors[1] < 1e-5
     assert errors[1] < errors[0]
@@ -83,8 +88,9 @@ def test_matrices_about_a_point_are_transformed_to_the_reference_point():
     about_ref[1, 1], about_ref[1, 3], about_ref[3, 1], about_ref[3, 3] = 1.0, -h, -h, h * h
     point = db.reference_point + np.array([0.0, 0.0, h])
     one = sk.solve_motions(db, lc, external_stiffness=k * at_point, external_damping=c * at_point,
-                           external_point=point).data.values
-    two = sk.solve_motions(db, lc, external_stiffness=k * about_ref, external_damping=c * about_ref).data.values
+                           external_point=point, checks=None).data.values
+    two = sk.solve_motions(db, lc, external_stiffness=k * about_ref, external_damping=c * about_ref,
+                           checks=None).data.values
     np.testing.assert_allclose(one, two, rtol=1e-12, atol=1e-15)
     t = np.eye(6)
     t[:3, 3:] = -skew(point - db.reference_point)
@@ -95,15 +101,20 @@ def test_restrained_roll_admits_a_negative_gm():
     """A tank model held in roll may have GMT ≤ 0: solving with roll held works (roll RAO zero); free roll with
     the same GMT is refused naming GMT, and a roll spring too weak to stabilise it is refused naming roll."""
     db, lc = _coupled_db(), _loading(gmt=-0.2)
-    rao = sk.solve_motions(db, lc, restrained=["roll"])
+    rao = sk.solve_motions(db, lc, restrained=["roll"], checks=None)
     assert np.all(rao.dof("roll").values == 0)
+    # the roll-period plausibility check is skipped for a held roll (its GMT ≤ 0 has no period)
+    roll_only = sk.PhysicalChecks(displacement_tolerance=None, heave_period=None, pitch_period=None,
+                                  block_coefficient=None)
+    held = sk.solve_motions(db, lc, restrained=["roll"], checks=roll_only)
+    np.testing.assert_array_equal(held.data.values, rao.data.values)
     assert np.isnan(rao.natural_periods["roll"])
     with pytest.raises(sk.InputError, match="GMT"):
-        sk.solve_motions(db, lc)
+        sk.solve_motions(db, lc, checks=None)
     weak = np.zeros((6, 6))
     weak[3, 3] = 1e3
     with pytest.raises(sk.InputError, match="roll stiffness"):
-        sk.solve_motions(db, lc, external_stiffness=weak)
+        sk.solve_motions(db, lc, external_stiffness=weak, checks=None)
 
 
 @pytest.mark.parametrize(("kwargs", "match"), [
@@ -116,4 +127,4 @@ def test_restrained_roll_admits_a_negative_gm():
 def test_bad_restraints_are_clear_errors(kwargs, match):
     """Bad restraint arguments name the argument, the value and what is expected."""
     with pytest.raises(sk.InputError, match=match):
-        sk.solve_motions(_coupled_db(), _loading(), **kwargs)
+        sk.solve_motions(_coupled_db(), _loading(), **kwargs, checks=None)
