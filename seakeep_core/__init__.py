@@ -55,6 +55,10 @@ _EXPORTS: dict[str, str] = {
     "load_pack": ".criteria",
     "limiting_hs": ".criteria",
     "operability": ".criteria",
+    # analysis files
+    "load_analysis": ".analysis",
+    # decision support
+    "polar": ".decision",
     # factories by plugin name
     "response": ".factories",
     "spectrum": ".factories",
@@ -70,7 +74,7 @@ _EXPORTS: dict[str, str] = {
     "ConvergenceError": ".errors",
     "SeakeepWarning": ".errors",
 }
-_SUBMODULES = ("conventions", "criteria", "errors", "plugins", "plotting", "statistics", "testing", "waves")
+_SUBMODULES = ("conventions", "criteria", "decision", "errors", "plugins", "plotting", "statistics", "testing", "waves")
 
 __all__ = sorted([*_EXPORTS, *_SUBMODULES, "__version__"])
 

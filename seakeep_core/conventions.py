@@ -129,3 +129,33 @@ def wave_phase_at(point_x, point_y, omega, heading, reference_point=(0.0, 0.0, 0
     dx = np.asarray(point_x, dtype=float) - reference_point[0]
     dy = np.asarray(point_y, dtype=float) - reference_point[1]
     return np.exp(-1j * k * (dx * np.cos(heading) + dy * np.sin(heading)))
+
+
+# -- nautical edges (DESIGN.md §5) ------------------------------------------------------------------
+# Inside seakeep the earth frame has x east, y north; a ship heading ψ and a wave propagation direction θ
+# are radians counter-clockwise from east (θ: where the waves travel *towards*). Ship's officers and
+# met-ocean sources speak compass: a course clockwise from true North, waves by where they come *from*.
+# These four helpers are the only place where the two meet.
+
+
+def course_deg_true(psi):
+    """True course [deg, clockwise from North, in [0, 360)] of a ship heading ψ [rad, CCW from east]."""
+    return np.mod(90.0 - np.rad2deg(np.asarray(psi, dtype=float)), 360.0)
+
+
+def heading_from_course_deg(course_deg):
+    """Ship heading ψ [rad, CCW from east, in [0, 2π)] of a true course [deg, clockwise from North]."""
+    return np.mod(np.deg2rad(90.0 - np.asarray(course_deg, dtype=float)), 2.0 * np.pi)
+
+
+def wave_from_deg_true(theta):
+    """Direction the waves come *from* [deg true, clockwise from North] of a propagation direction θ [rad].
+
+    A swell travelling east (θ = 0) comes from the west: 270°.
+    """
+    return np.mod(270.0 - np.rad2deg(np.asarray(theta, dtype=float)), 360.0)
+
+
+def direction_from_wave_from_deg(wave_from_deg):
+    """Propagation direction θ [rad, CCW from east, in [0, 2π)] of waves coming from ``wave_from_deg`` [deg true]."""
+    return np.mod(np.deg2rad(270.0 - np.asarray(wave_from_deg, dtype=float)), 2.0 * np.pi)

@@ -1,0 +1,155 @@
+"""Polar diagrams: the maximum normalised response of a criteria pack over ship headings × speeds.
+
+For one sea state the moments of every response at every (heading, speed) cell come from one call of
+the statistics kernel (:func:`~seakeep_core.statistics.response_moments`) on a prepared transfer; each
+criterion turns its response's moments into a utilisation (statistic / allowable as Hs / Hs_limit,
+:meth:`Criterion.utilisation`), and the polar keeps the largest (seed 000, "Display of results": the
+"maximum normalised response"), the criterion that gives it, and a traffic-light status.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from ..conventions import course_deg_true, ms_to_knots
+from ..errors import InputError
+from ..statistics import response_moments
+from ._imo import ImoGuidance, imo_zones
+from ._inputs import criteria_of, headings_of, internal_headings, sea_state_of, speeds_of, transfer_of, wave_from_of
+
+#: status codes of a cell
+GREEN, AMBER, RED = 0, 1, 2
+STATUS_MEANINGS = "green amber red"
+
+
+def status_of(utilisation, amber_from: float = 0.75) -> np.ndarray:
+    """Status per cell [int8]: 0 green (u < ``amber_from``), 1 amber (``amber_from`` ≤ u ≤ 1), 2 red (u > 1)."""
+    u = np.asarray(utilisation, dtype=float)
+    return np.where(u > 1.0, RED, np.where(u >= amber_from, AMBER, GREEN)).astype(np.int8)
+
+
+def check_amber(amber_from) -> float:
+    """``amber_from`` as a float in (0, 1]."""
+    if isinstance(amber_from, bool) or not isinstance(amber_from, int | float) or not 0 < amber_from <= 1:
+        raise InputError(f"amber_from must be a number in (0, 1] (fraction of the allowable), got {amber_from!r}")
+    return float(amber_from)
+
+
+def utilisations(tr, criteria, index, sea_state, psi, speeds, energy_tolerance) -> np.ndarray:
+    """Utilisation [-] per criterion: (criterion, ship_heading, speed[, sea_state]) from one kernel call."""
+    orders = sorted({n for c in criteria for n in c.required_orders})
+    m = response_moments(tr, sea_state, ship_heading=psi, speed=speeds, orders=orders,
+                         energy_tolerance=energy_tolerance).values  # (response, ψ, U, [s,] order)
+    return np.stack([c.utilisation({n: m[r, ..., k] for k, n in enumerate(orders)})
+                     for c, r in zip(criteria, index, strict=True)])
+
+
+def polar(transfers, pack, sea_state, *, speeds, ship_headings=None, reference: str = "waves",
+          amber_from: float = 0.75, course: float | None = None, present_speed: float | None = None,
+          wave_from: float | None = None, imo: ImoGuidance | None = None, energy_tolerance: float = 1e-3) -> xr.Dataset:
+    """Polar diagram of the maximum normalised response of ``pack`` in one sea state.
+
+    Parameters
+    ----------
+    transfers : prepared transfer, xarray.DataArray, list of DataArray or mapping label → DataArray
+        Response transfer functions per unit wave amplitude (``Response.transfer(motions)``), over
+        the full circle of wave headings and at every polar speed. Pass
+        ``seakeep_core.prepare_transfer(list_of_transfers)`` when the polar is redrawn for new sea
+        states: the preparation is then done once.
+    pack : CriteriaPack, Criterion or list of Criterion
+        The criteria; each names its response by label (missing ones are named in the error).
+    sea_state : SeaState, wavespectra-style xarray.Dataset or path of a spectra file
+        One sea state: parametric components (sea + swell with spreading) or a measured 2-D spectrum.
+    speeds : array_like
+        Ship speeds [m/s] (the polar's radius); each must be one of the transfers' speeds.
+    ship_headings : array_like, optional
+        Polar angles [rad] in ``reference`` (default every 5° over 360°).
+    reference : {"waves", "north"}
+        ``"waves"``: angles clockwise from the course into the reference waves (0 head seas, π
+        following seas); ``"north"``: true courses clockwise from North.
+    amber_from : float
+        Utilisation [-] from which a cell is amber (default 0.75, seed 000's 75 % margin); above 1 red.
+    course, present_speed : float, optional
+        The ship's present true course [rad, clockwise from North] and speed [m/s], marked on plots.
+    wave_from : float, optional
+        Direction the reference waves come from [rad true]; default the sea state's peak direction.
+    imo : ImoGuidance, optional
+        Ship length, roll period and tolerance bands of the IMO MSC.1/Circ.1228 zones.
+    energy_tolerance : float
+        Warn when more than this fraction of the wave variance lies outside the transfers' frequencies.
+
+    Returns
+    -------
+    xarray.Dataset
+        Dims (``ship_heading`` [rad], ``speed`` [m/s], ``criterion``) with coordinates ``heading_deg``,
+        ``course_deg`` (true course), ``psi`` (internal heading, CCW from east), ``speed_kn`` and
+        variables ``utilisation`` [-], ``governing`` (criterion id), ``per_criterion`` [-] and
+        ``status`` (0 green, 1 amber, 2 red); with ``imo``, the boolean zones ``imo_surf_riding``,
+        ``imo_high_wave_attack``, ``imo_synchronous_roll``, ``imo_parametric_roll`` and
+        ``imo_encounter_period`` [s] per wave system (:func:`imo_zones`). Attributes: ``reference``,
+        ``wave_from_deg``, ``amber_from``, ``hs`` [m] and, when given, ``present_heading_deg`` (in the
+        polar's frame), ``present_course_deg`` and ``present_speed_kn``.
+
+    Raises
+    ------
+    InputError
+        Criteria naming responses the transfers lack, speeds not in the transfers, headings the
+        transfers do not cover, or a batch of several sea states.
+    """
+    tr = transfer_of(transfers)
+    criteria, index, provenance = criteria_of(pack, tr)
+    sea = sea_state_of(sea_state)
+    if np.ndim(sea.variance) == 3:
+        if np.shape(sea.variance)[0] != 1:
+            raise InputError(f"polar takes one sea state, got a batch of {np.shape(sea.variance)[0]}; use "
+                             "weather_windows for a forecast, or SeaState.select(i)")
+        sea = sea.select(0)
+    amber = check_amber(amber_from)
+    angles = headings_of(ship_headings)
+    u = speeds_of(speeds, tr)
+    wave_from_ = wave_from_of(wave_from, sea)
+    psi = internal_headings(angles, reference, wave_from_)
+    per = utilisations(tr, criteria, index, sea, psi, u, energy_tolerance)
+    ds = _dataset(per, [c.key for c in criteria], [c.response for c in criteria], angles, psi, u, reference,
+                  wave_from_, amber)
+    ds.attrs.update(provenance)
+    ds.attrs["hs"] = float(4.0 * np.sqrt(np.sum(sea.variance)))
+    if course is not None:
+        present = np.mod(course - (wave_from_ if reference == "waves" else 0.0), 2 * np.pi)
+        ds.attrs["present_heading_deg"] = float(np.rad2deg(present))
+        ds.attrs["present_course_deg"] = float(np.rad2deg(np.mod(course, 2 * np.pi)))
+    if present_speed is not None:
+        ds.attrs["present_speed_kn"] = float(ms_to_knots(present_speed))
+    if imo is not None:
+        zones = imo_zones(imo, sea, psi, u).assign_coords(ship_heading=ds["ship_heading"], speed=ds["speed"])
+        ds = ds.merge(zones, combine_attrs="override")
+        ds.attrs.update(zones.attrs)
+    return ds
+
+
+def _dataset(per, keys, responses, angles, psi, speeds, reference, wave_from, amber) -> xr.Dataset:
+    utilisation = per.max(axis=0)
+    governing = np.where(utilisation > 0, np.asarray(keys)[np.argmax(per, axis=0)], "none")
+    convention = ("clockwise from the course into the reference waves (0 head seas, 180 following)"
+                  if reference == "waves" else "true course, clockwise from North")
+    cell = ("ship_heading", "speed")
+    return xr.Dataset(
+        {"utilisation": (cell, utilisation, {"units": "1", "long_name": "maximum normalised response "
+                                             "(statistic / allowable over all criteria)"}),
+         "governing": (cell, governing.astype(str), {"long_name": "governing criterion"}),
+         "per_criterion": (("criterion", *cell), per, {"units": "1", "long_name": "utilisation per criterion"}),
+         "status": (cell, status_of(utilisation, amber), {
+             "long_name": "status (green below amber_from, amber up to 1, red above)",
+             "flag_values": np.array([0, 1, 2], dtype=np.int8), "flag_meanings": "green amber red"})},
+        coords={"ship_heading": ("ship_heading", angles, {"units": "rad", "long_name": f"ship heading, {convention}"}),
+                "heading_deg": ("ship_heading", np.rad2deg(angles), {"units": "degree",
+                                                                     "long_name": f"ship heading, {convention}"}),
+                "course_deg": ("ship_heading", course_deg_true(psi), {"units": "degree",
+                                                                      "long_name": "true course"}),
+                "psi": ("ship_heading", psi, {"units": "rad", "long_name": "ship heading, CCW from east"}),
+                "speed": ("speed", speeds, {"units": "m/s", "long_name": "ship speed"}),
+                "speed_kn": ("speed", ms_to_knots(speeds), {"units": "knot", "long_name": "ship speed"}),
+                "criterion": ("criterion", np.asarray(keys, dtype=str)),
+                "criterion_response": ("criterion", np.asarray(responses, dtype=str))},
+        attrs={"reference": reference, "wave_from_deg": float(np.rad2deg(wave_from)), "amber_from": amber})
