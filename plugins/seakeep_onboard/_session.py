@@ -1,0 +1,161 @@
+"""The onboard session: the analysis computed once at start-up, the present sea state and its polar.
+
+Start-up does the expensive part of the chain once — open the hydro database, solve the motions
+at every polar speed, build the response transfers and prepare them for the statistics kernel.
+Each sea-state update then reruns only :func:`seakeep_core.decision.polar` (one kernel call).
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+import seakeep_core as sk
+
+from ._input import Request, parse_request
+from ._payload import polar_payload
+from ._svg import polar_svg
+
+Progress = Callable[[str, int, int], None]
+
+#: Polar speed step [kn]: the issue's default grid is 0 to service speed in steps of at most 1 kn.
+SPEED_STEP_KN = 1.0
+
+
+def polar_speeds(analysis_speeds) -> np.ndarray:
+    """0 to the largest analysis speed [m/s] in equal steps of at most :data:`SPEED_STEP_KN`."""
+    top = float(np.max(analysis_speeds))
+    n = int(np.ceil(sk.conventions.ms_to_knots(top) / SPEED_STEP_KN - 1e-9))
+    return np.linspace(0.0, top, n + 1) if n > 0 else np.array([0.0])
+
+
+def _noop(step: str, done: int, total: int) -> None:
+    return None
+
+
+class OnboardSession:
+    """What the onboard page shows, shared by every request (updates are serialised by a lock).
+
+    Parameters
+    ----------
+    transfers : prepared transfer
+        ``seakeep_core.prepare_transfer`` of the labelled response transfers the criteria name.
+    pack : seakeep_core.CriteriaPack
+        The criteria the polar is coloured by.
+    speeds : array_like
+        Polar speeds [m/s] (the transfers' speeds).
+    initial : Request
+        The sea state shown before the bridge enters one.
+    title : str
+        Vessel and analysis name for the page header.
+    spectra_dir : pathlib.Path, optional
+        Folder of measured spectrum files the page may pick from.
+    windows : object, optional
+        The forecast's weather windows (from :func:`seakeep_core.decision.weather_windows`).
+    amber_from : float
+        Utilisation from which a cell is amber [-].
+    """
+
+    def __init__(self, transfers, pack, *, speeds, initial: Request, title: str, spectra_dir: Path | None = None,
+                 windows=None, amber_from: float = 0.75):
+        self.transfers = transfers
+        self.pack = pack
+        self.speeds = np.asarray(speeds, float)
+        self.title = title
+        self.spectra_dir = None if spectra_dir is None else Path(spectra_dir).resolve()
+        self.windows = windows
+        self.amber_from = amber_from
+        self._lock = threading.Lock()
+        self.updates = 0
+        self._apply(initial)
+
+    @classmethod
+    def from_analysis_file(cls, path, *, spectra_dir=None, forecast=None, progress: Progress | None = None,
+                           **options) -> OnboardSession:
+        """Load an analysis TOML and compute everything that does not depend on the sea state.
+
+        Parameters
+        ----------
+        path : path-like
+            The analysis file; it must have ``[criteria]``.
+        spectra_dir : path-like, optional
+            Folder of measured spectra the page may pick from (must exist).
+        forecast : path-like, optional
+            A forecast file for the weather windows.
+        progress : callable, optional
+            ``progress(step, done, total)``.
+        """
+        progress = progress or _noop
+        steps = 4 if forecast is None else 5
+        progress("analysis file", 0, steps)
+        analysis = sk.load_analysis(path)
+        if analysis.criteria is None:
+            raise sk.AnalysisFileError(f"{analysis.file}: the onboard page colours the polar by a criteria pack, "
+                                       "but the analysis has no [criteria] table")
+        if spectra_dir is not None and not Path(spectra_dir).is_dir():
+            raise sk.InputError(f"spectra folder {str(spectra_dir)!r} does not exist or is not a folder")
+        speeds = polar_speeds(analysis.speeds)
+        progress("motions at the polar speeds", 1, steps)
+        sea = analysis.sea_states.get(analysis.linearise_in) if analysis.linearise_in else None
+        rao = sk.solve_motions(analysis.hydrodb, analysis.loading, damping=analysis.damping, speeds=speeds,
+                               headings=analysis.headings, omegas=analysis.omegas, sea_state=sea,
+                               roll_amplitude=analysis.roll_amplitude, speed_method=analysis.speed_method)
+        progress("response transfers", 2, steps)
+        labels = sorted({c.response for c in analysis.criteria.criteria})
+        by_key = {r.key: r for r in analysis.responses}
+        transfers = sk.prepare_transfer([by_key[key].transfer(rao) for key in labels])
+        initial = _initial_request(analysis)
+        windows = None
+        if forecast is not None:
+            progress("weather windows", 3, steps)
+            windows = sk.decision.weather_windows(transfers, analysis.criteria, sk.decision.read_forecast(forecast),
+                                                  speeds=speeds)
+        progress("polar", steps - 1, steps)
+        session = cls(transfers, analysis.criteria, speeds=speeds, initial=initial, spectra_dir=spectra_dir,
+                      title=f"{analysis.vessel_name} — {analysis.title}", windows=windows, **options)
+        progress("ready", steps, steps)
+        return session
+
+    def _apply(self, request: Request) -> None:
+        start = time.perf_counter()
+        ds = sk.decision.polar(self.transfers, self.pack, request.sea_state, speeds=self.speeds,
+                               reference="north", amber_from=self.amber_from, course=request.course,
+                               present_speed=request.speed)
+        payload = polar_payload(ds, request)
+        svg = polar_svg(ds)
+        self.dataset, self.request, self.payload, self.svg = ds, request, payload, svg
+        self.updates += 1
+        self.last_update_s = time.perf_counter() - start
+
+    def update(self, data: dict) -> dict:
+        """Validate ``data`` (see :func:`parse_request`), rerun the polar and return the new payload.
+
+        Raises
+        ------
+        FieldError
+            For bad input; the session is unchanged.
+        """
+        request = parse_request(data, self.spectra_dir)
+        with self._lock:
+            self._apply(request)
+            return self.payload
+
+    def spectrum_files(self) -> list[str]:
+        """Names of the files in the spectra folder (sorted), for the page's picker."""
+        if self.spectra_dir is None:
+            return []
+        return sorted(p.name for p in self.spectra_dir.iterdir() if p.is_file() and not p.name.startswith("."))
+
+
+def _initial_request(analysis) -> Request:
+    """The design (linearisation) sea state, else the first [[sea_state]], else a moderate head sea."""
+    name = analysis.linearise_in or next(iter(analysis.sea_states), None)
+    if name is not None:
+        return Request(sea_state=analysis.sea_states[name], description={"analysis_sea_state": name},
+                       course=0.0, speed=0.0)
+    return parse_request({"sea_hs_m": 2.0, "sea_tp_s": 8.0, "sea_from_deg": 0.0, "course_deg": 0.0,
+                          "speed_kn": 0.0})
