@@ -37,6 +37,9 @@ def _parser() -> argparse.ArgumentParser:
     info = hsub.add_parser("info", help="summarise a hydro database file")
     info.add_argument("path", type=Path)
     info.add_argument("--engine", default=None)
+    from seakeep_onboard import cli as onboard_cli
+
+    onboard_cli.add_parser(sub)
     return p
 
 
@@ -97,6 +100,12 @@ def _cmd_hydro(args) -> int:
     return 2
 
 
+def _cmd_onboard(args) -> int:
+    from seakeep_onboard import cli as onboard_cli
+
+    return onboard_cli.run(args, ProgressBar(enabled=False if args.quiet else None))
+
+
 _shown: set[str] = set()
 
 
@@ -112,7 +121,8 @@ def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``seakeep`` console script; returns the exit code."""
     parser = _parser()
     args = parser.parse_args(argv)
-    commands = {"run": _cmd_run, "validate": _cmd_validate, "plugins": _cmd_plugins, "hydro": _cmd_hydro}
+    commands = {"run": _cmd_run, "validate": _cmd_validate, "plugins": _cmd_plugins, "hydro": _cmd_hydro,
+                "onboard": _cmd_onboard}
     if args.command is None:
         parser.print_help()
         return 2
