@@ -69,6 +69,16 @@ def transfer_of(transfers) -> Transfer:
     return tr
 
 
+def units_of(transfers, tr: Transfer) -> dict[str, str]:
+    """Declared units of each response label (from the DataArrays' ``units`` attributes) where known."""
+    if isinstance(transfers, Mapping):
+        return {str(k): str(t.attrs.get("units", "")) for k, t in transfers.items()}
+    if isinstance(transfers, list | tuple):
+        return {str(t.attrs.get("label", i)): str(t.attrs.get("units", "")) for i, t in enumerate(transfers)}
+    units = tr.attrs.get("units")
+    return dict.fromkeys(map(str, tr.responses), str(units)) if units else {}
+
+
 def criteria_of(pack, tr: Transfer):
     """The criteria in use, each with the index of its response in ``tr``; names every missing response."""
     criteria, provenance = as_criteria(pack)

@@ -13,10 +13,20 @@ import numpy as np
 import xarray as xr
 
 from ..conventions import course_deg_true, ms_to_knots
+from ..criteria._units import SI_UNITS, dimension_of, parse_units
 from ..errors import InputError
 from ..statistics import response_moments
 from ._imo import ImoGuidance, imo_zones
-from ._inputs import criteria_of, headings_of, internal_headings, sea_state_of, speeds_of, transfer_of, wave_from_of
+from ._inputs import (
+    criteria_of,
+    headings_of,
+    internal_headings,
+    sea_state_of,
+    speeds_of,
+    transfer_of,
+    units_of,
+    wave_from_of,
+)
 
 #: status codes of a cell
 GREEN, AMBER, RED = 0, 1, 2
@@ -36,13 +46,38 @@ def check_amber(amber_from) -> float:
     return float(amber_from)
 
 
-def utilisations(tr, criteria, index, sea_state, psi, speeds, energy_tolerance) -> np.ndarray:
-    """Utilisation [-] per criterion: (criterion, ship_heading, speed[, sea_state]) from one kernel call."""
+def utilisations(tr, criteria, index, sea_state, psi, speeds, energy_tolerance, *, statistics: bool = False):
+    """Utilisation [-] per criterion, (criterion, ship_heading, speed[, sea_state]), from one kernel call.
+
+    With ``statistics=True`` returns ``(utilisation, statistic)``, the statistic [SI] of the same shape.
+    """
     orders = sorted({n for c in criteria for n in c.required_orders})
     m = response_moments(tr, sea_state, ship_heading=psi, speed=speeds, orders=orders,
                          energy_tolerance=energy_tolerance).values  # (response, ψ, U, [s,] order)
-    return np.stack([c.utilisation({n: m[r, ..., k] for k, n in enumerate(orders)})
-                     for c, r in zip(criteria, index, strict=True)])
+    per = [{n: m[r, ..., k] for k, n in enumerate(orders)} for r in index]
+    util = np.stack([c.utilisation(mc) for c, mc in zip(criteria, per, strict=True)])
+    if not statistics:
+        return util
+    return util, np.stack([c.statistic(mc) for c, mc in zip(criteria, per, strict=True)])
+
+
+def criterion_coords(criteria, response_units: dict) -> dict:
+    """Coordinates along ``criterion``: SI allowable, margin, SI units of the statistic and report units/scale."""
+    units, report, scale = [], [], []
+    for c in criteria:
+        dims = c.allowable_dimensions[0]
+        si = SI_UNITS.get(dims) if dims != "response" else (
+            c.response_units or response_units.get(c.response, ""))
+        si = SI_UNITS.get(dimension_of(si), si) if si else ""
+        units.append(si)
+        edge = c.units if c.units and dimension_of(c.units) == dimension_of(si) else si
+        report.append(edge)
+        scale.append(1.0 / parse_units(edge, where=f"criterion {c.key!r}")[1] if dimension_of(edge) else 1.0)
+    return {"allowable": ("criterion", [c.allowable for c in criteria], {"long_name": "allowable value (SI)"}),
+            "safety_margin": ("criterion", [c.safety_margin for c in criteria]),
+            "criterion_units": ("criterion", np.asarray(units, dtype=str)),
+            "report_units": ("criterion", np.asarray(report, dtype=str)),
+            "report_scale": ("criterion", np.asarray(scale), {"long_name": "factor from SI to report units"})}
 
 
 def polar(transfers, pack, sea_state, *, speeds, ship_headings=None, reference: str = "waves",
@@ -110,9 +145,12 @@ def polar(transfers, pack, sea_state, *, speeds, ship_headings=None, reference: 
     u = speeds_of(speeds, tr)
     wave_from_ = wave_from_of(wave_from, sea)
     psi = internal_headings(angles, reference, wave_from_)
-    per = utilisations(tr, criteria, index, sea, psi, u, energy_tolerance)
+    per, stat = utilisations(tr, criteria, index, sea, psi, u, energy_tolerance, statistics=True)
     ds = _dataset(per, [c.key for c in criteria], [c.response for c in criteria], angles, psi, u, reference,
                   wave_from_, amber)
+    ds["statistic"] = (("criterion", "ship_heading", "speed"), stat,
+                       {"long_name": "statistic of each criterion (SI, units in criterion_units)"})
+    ds = ds.assign_coords(criterion_coords(criteria, units_of(transfers, tr)))
     ds.attrs.update(provenance)
     ds.attrs["hs"] = float(4.0 * np.sqrt(np.sum(sea.variance)))
     if course is not None:

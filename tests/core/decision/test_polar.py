@@ -140,3 +140,16 @@ def test_batch_of_sea_states_is_refused(transfers, criteria):
     sea = SeaState.from_components([(spectrum("jonswap", hs=[1.0, 2.0], tp=8.0), 0.0, None)])
     with pytest.raises(InputError, match="weather_windows"):
         polar(transfers, criteria, sea, speeds=SPEED)
+
+
+def test_statistic_and_report_units(transfers, criteria, sea_swell):
+    """statistic = Criterion.statistic at each cell; for amplitude kinds utilisation = statistic/(allowable·margin)
+    (criterion contract); report_scale converts SI to the pack's units (rad → deg: 180/π)."""
+    crit = [criteria[0], criteria[1].__class__(response="roll", allowable=np.deg2rad(6.0), id="roll_sig",
+                                                  response_units="rad", units="deg")]
+    ds = polar(transfers, crit, sea_swell, speeds=SPEED)
+    ratio = ds["statistic"] / (ds["allowable"] * ds["safety_margin"])
+    np.testing.assert_allclose(ratio.values, ds["per_criterion"].values, rtol=1e-12)
+    assert list(ds["criterion_units"].values) == ["m/s2", "rad"]
+    assert list(ds["report_units"].values) == ["m/s2", "deg"]
+    np.testing.assert_allclose(ds["report_scale"].values, [1.0, 180 / np.pi])
