@@ -73,7 +73,11 @@ def criterion_coords(criteria, response_units: dict) -> dict:
         edge = c.units if c.units and dimension_of(c.units) == dimension_of(si) else si
         report.append(edge)
         scale.append(1.0 / parse_units(edge, where=f"criterion {c.key!r}")[1] if dimension_of(edge) else 1.0)
+    effective = [c.allowable * c.safety_margin if c.allowable_dimensions[0] == "response" else c.allowable
+                 for c in criteria]
     return {"allowable": ("criterion", [c.allowable for c in criteria], {"long_name": "allowable value (SI)"}),
+            "effective_allowable": ("criterion", effective, {
+                "long_name": "allowable the statistic is compared with (SI; amplitude kinds: allowable × margin)"}),
             "safety_margin": ("criterion", [c.safety_margin for c in criteria]),
             "criterion_units": ("criterion", np.asarray(units, dtype=str)),
             "report_units": ("criterion", np.asarray(report, dtype=str)),
