@@ -6,12 +6,20 @@
 * :func:`status_of` — the traffic-light status of utilisations;
 * :class:`ImoGuidance`, :func:`imo_zones`, :func:`encounter_period` — IMO MSC.1/Circ.1228 dangerous
   zones (surf-riding, successive high waves, synchronous and parametric rolling) on the same grid;
-* :func:`polar_svg` — the polar as an SVG string with data attributes per cell (the onboard page).
+* :func:`plot_polar` — the polar as a report figure (PNG);
+* :func:`polar_svg` — the polar as an SVG string with data attributes per cell (the onboard page);
+* :func:`weather_windows`, :func:`windows_table`, :func:`plot_windows`, :func:`read_forecast` — when
+  a forecast lets an operation run, batched over the time steps in one kernel call.
 """
 
+from ._forecast import read_forecast
 from ._imo import ImoGuidance, encounter_period, imo_zones
 from ._inputs import polar_grid
+from ._plot import plot_polar
 from ._polar import polar, status_of
 from ._svg import polar_svg
+from ._windows import weather_windows, windows_table
+from ._windows_plot import plot_windows
 
-__all__ = ["ImoGuidance", "encounter_period", "imo_zones", "polar", "polar_grid", "polar_svg", "status_of"]
+__all__ = ["ImoGuidance", "encounter_period", "imo_zones", "plot_polar", "plot_windows", "polar", "polar_grid",
+           "polar_svg", "read_forecast", "status_of", "weather_windows", "windows_table"]
