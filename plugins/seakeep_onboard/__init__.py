@@ -21,7 +21,6 @@ INSTALL_HINT = 'pip install "seakeep[onboard]"'
 _EXPORTS = {
     "OnboardSession": "._session", "polar_speeds": "._session",
     "FieldError": "._input", "parse_request": "._input",
-    "polar_svg": "._svg",
     "create_app": "._app",
     "serve": "._server", "running_server": "._server",
 }

@@ -18,7 +18,7 @@ import seakeep_core as sk
 
 #: Accepted ranges of the typed numbers: name → (low, high, inclusive low, units, what).
 LIMITS = {
-    "hs_m": (0.0, 30.0, False, "m", "significant wave height"),
+    "hs_m": (0.01, 30.0, True, "m", "significant wave height"),
     "tp_s": (1.0, 30.0, True, "s", "peak period"),
     "from_deg": (-360.0, 360.0, True, "deg", "direction the waves come from (true)"),
     "spreading_s": (0.5, 100.0, True, "-", "cos-2s spreading exponent s"),

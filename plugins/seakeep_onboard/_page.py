@@ -18,9 +18,11 @@ header{background:#0b2545;color:#fff;padding:.6rem 1rem}header h1{font-size:1.15
 main{display:flex;flex-wrap:wrap;gap:1rem;padding:1rem}section{background:#fff;border:1px solid #dee2e6;
 border-radius:6px;padding:.8rem}#polar-panel{flex:0 0 auto}#side{flex:1 1 320px;min-width:300px}
 fieldset{border:1px solid #ced4da;margin:0 0 .6rem;padding:.4rem .6rem}label{display:inline-block;
-margin:.15rem .6rem .15rem 0}input{width:5.2rem}input[name=spectrum_file]{width:14rem}
-#message{min-height:1.4em;font-weight:600}#message.error{color:#c92a2a}#message.ok{color:#2b8a3e}
-#cell-info{min-height:3.2em;font-family:ui-monospace,monospace;background:#f1f3f5;padding:.4rem}
+margin:.15rem .6rem .15rem 0}input[inputmode]{width:5.2rem}input[name=spectrum_file]{width:14rem}
+#sea-now{word-break:break-all}#message{min-height:1.4em;font-weight:600}#message.error{color:#c92a2a}#message.ok{color:#2b8a3e}
+.warn{color:#a61e4d;font-size:.9rem}#polar g.marker,#polar g.waves,#polar g.axes,#polar g.labels,
+#polar g.imo-zone{pointer-events:none}
+.cell:hover{stroke:#000;stroke-width:1.5}#cell-info{min-height:3.2em;white-space:pre-line;font-family:ui-monospace,monospace;background:#f1f3f5;padding:.4rem}
 .legend span{display:inline-block;padding:0 .5rem;margin-right:.3rem;border-radius:3px;color:#fff}
 table{border-collapse:collapse}td,th{border:1px solid #dee2e6;padding:.15rem .4rem;text-align:right}
 """
@@ -32,7 +34,7 @@ function showCell(c) {
   const d = c.dataset;
   let text = `course ${fmt(d.heading_deg, 3)}°, ${fmt(d.speed_kn, 3)} kn: utilisation ${fmt(d.utilisation, 3)}`
     + ` (${['green', 'amber', 'red'][+d.status]})\\ngoverning: ${d.governing}`;
-  if (d.value !== undefined) text += `, value ${fmt(d.value, 4)} / allowable ${fmt(d.allowable, 4)} (SI)`;
+  if (d.value !== undefined) text += `: ${fmt(d.value, 3)} / allowable ${fmt(d.allowable, 3)} ${d.units}`;
   $('cell-info').textContent = text;
   $('cell-info').dataset.utilisation = d.utilisation;
 }
@@ -63,6 +65,7 @@ $('sea-form').addEventListener('submit', async (ev) => {
     msg.className = 'ok'; msg.dataset.field = '';
     msg.textContent = `updated: Hs ${fmt(j.hs_m, 3)} m, worst utilisation ${fmt(j.worst, 3)} `
       + `(${(1000 * j.compute_s).toFixed(0)} ms)`;
+    $('warnings').textContent = j.warnings.join(' ');
     document.body.dataset.updates = (+(document.body.dataset.updates || 0) + 1).toString();
   } catch (e) { msg.className = 'error'; msg.textContent = 'the server did not answer: ' + e; }
 });
@@ -79,7 +82,8 @@ def _form(session) -> str:
     options = "".join(f'<option value="{html.escape(n)}">' for n in session.spectrum_files())
     folder = ("" if session.spectra_dir is None else
               f'<fieldset><legend>or a measured spectrum from {html.escape(str(session.spectra_dir))}</legend>'
-              f'<label>file <input name="spectrum_file" id="spectrum_file" list="spectra" autocomplete="off">'
+              '<label>file <input name="spectrum_file" id="spectrum_file" list="spectra" autocomplete="off" '
+              'inputmode="text">'
               f'</label><datalist id="spectra">{options}</datalist></fieldset>')
     return ('<form id="sea-form" autocomplete="off" novalidate>'
             '<fieldset><legend>wind sea (JONSWAP, cos-2s spreading)</legend>'
@@ -98,7 +102,8 @@ def _form(session) -> str:
 def render_page(session) -> str:
     """The whole page for ``session`` (an :class:`OnboardSession`), as one HTML string."""
     zones = "".join(f'<label><input type="checkbox" class="zone-toggle" value="{html.escape(z)}" checked> '
-                    f'{html.escape(z.replace("_", " "))}</label>' for z in zone_names(session.dataset))
+                    f'{html.escape(z.replace("_", " "))}</label>'
+                    for z in (name.removeprefix("imo_") for name in zone_names(session.dataset)))
     legend = ('<div class="legend"><span style="background:#2f9e44">green &lt; '
               f'{session.amber_from:g}</span><span style="background:#f59f00">amber ≤ 1</span>'
               '<span style="background:#e03131">red &gt; 1</span> utilisation = max over criteria of '
@@ -111,6 +116,7 @@ def render_page(session) -> str:
             f'<main><section id="polar-panel"><div id="polar">{session.svg}</div>{legend}'
             f'<div id="zones">IMO MSC.1/Circ.1228 zones: {zones or "none on this grid"}</div>'
             '<div id="cell-info" aria-live="polite">hover a cell</div></section>'
-            f'<div id="side"><section>{_form(session)}<p>shown: <code id="sea-now">{sea}</code></p></section>'
+            f'<div id="side"><section>{_form(session)}<p>shown: <code id="sea-now">{sea}</code></p>'
+            f'<p id="warnings" class="warn">{html.escape(" ".join(session.payload["warnings"]))}</p></section>'
             f'<section id="windows"><h2>Weather windows</h2>{windows_html(session.windows)}</section></div>'
             f'</main><script>{SCRIPT}</script></body></html>')

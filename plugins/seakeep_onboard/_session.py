@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import threading
 import time
+import warnings
 from collections.abc import Callable
 from pathlib import Path
 
@@ -18,7 +19,6 @@ import seakeep_core as sk
 
 from ._input import Request, parse_request
 from ._payload import polar_payload
-from ._svg import polar_svg
 
 Progress = Callable[[str, int, int], None]
 
@@ -58,10 +58,12 @@ class OnboardSession:
         The forecast's weather windows (from :func:`seakeep_core.decision.weather_windows`).
     amber_from : float
         Utilisation from which a cell is amber [-].
+    imo : seakeep_core.decision.ImoGuidance, optional
+        Ship length and roll period for the IMO MSC.1/Circ.1228 zones (none drawn without it).
     """
 
     def __init__(self, transfers, pack, *, speeds, initial: Request, title: str, spectra_dir: Path | None = None,
-                 windows=None, amber_from: float = 0.75):
+                 windows=None, amber_from: float = 0.75, imo=None):
         self.transfers = transfers
         self.pack = pack
         self.speeds = np.asarray(speeds, float)
@@ -69,13 +71,14 @@ class OnboardSession:
         self.spectra_dir = None if spectra_dir is None else Path(spectra_dir).resolve()
         self.windows = windows
         self.amber_from = amber_from
+        self.imo = imo
         self._lock = threading.Lock()
         self.updates = 0
         self._apply(initial)
 
     @classmethod
-    def from_analysis_file(cls, path, *, spectra_dir=None, forecast=None, progress: Progress | None = None,
-                           **options) -> OnboardSession:
+    def from_analysis_file(cls, path, *, spectra_dir=None, forecast=None, duration: float = 6 * 3600.0,
+                           progress: Progress | None = None, **options) -> OnboardSession:
         """Load an analysis TOML and compute everything that does not depend on the sea state.
 
         Parameters
@@ -85,7 +88,9 @@ class OnboardSession:
         spectra_dir : path-like, optional
             Folder of measured spectra the page may pick from (must exist).
         forecast : path-like, optional
-            A forecast file for the weather windows.
+            A forecast file for the weather windows (``seakeep_core.decision.read_forecast``).
+        duration : float
+            How long the operation of the weather windows needs [s] (default 6 h).
         progress : callable, optional
             ``progress(step, done, total)``.
         """
@@ -109,24 +114,29 @@ class OnboardSession:
         by_key = {r.key: r for r in analysis.responses}
         transfers = sk.prepare_transfer([by_key[key].transfer(rao) for key in labels])
         initial = _initial_request(analysis)
+        lpp = analysis.hydrodb.dataset.attrs.get("lpp")
+        imo = None if lpp is None else sk.decision.ImoGuidance.from_motions(rao, ship_length=float(lpp))
         windows = None
         if forecast is not None:
             progress("weather windows", 3, steps)
             windows = sk.decision.weather_windows(transfers, analysis.criteria, sk.decision.read_forecast(forecast),
-                                                  speeds=speeds)
+                                                  duration=duration, speeds=speeds)
         progress("polar", steps - 1, steps)
         session = cls(transfers, analysis.criteria, speeds=speeds, initial=initial, spectra_dir=spectra_dir,
-                      title=f"{analysis.vessel_name} — {analysis.title}", windows=windows, **options)
+                      title=analysis.vessel_name, windows=windows, imo=imo, **options)
         progress("ready", steps, steps)
         return session
 
     def _apply(self, request: Request) -> None:
         start = time.perf_counter()
-        ds = sk.decision.polar(self.transfers, self.pack, request.sea_state, speeds=self.speeds,
-                               reference="north", amber_from=self.amber_from, course=request.course,
-                               present_speed=request.speed)
+        with warnings.catch_warnings(record=True) as caught:  # shown on the page (e.g. energy the RAOs miss)
+            warnings.simplefilter("always", sk.SeakeepWarning)
+            ds = sk.decision.polar(self.transfers, self.pack, request.sea_state, speeds=self.speeds,
+                                   reference="north", amber_from=self.amber_from, course=request.course,
+                                   present_speed=request.speed, imo=self.imo)
         payload = polar_payload(ds, request)
-        svg = polar_svg(ds)
+        payload["warnings"] = list(dict.fromkeys(str(w.message) for w in caught))
+        svg = sk.decision.polar_svg(ds, size=600, title=f"{self.title}: Hs {ds.attrs['hs']:.2f} m, true courses")
         self.dataset, self.request, self.payload, self.svg = ds, request, payload, svg
         self.updates += 1
         self.last_update_s = time.perf_counter() - start

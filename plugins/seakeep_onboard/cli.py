@@ -18,6 +18,8 @@ def add_parser(sub) -> None:
     p = sub.add_parser("onboard", help="serve the onboard page: live polar diagram and JSON API (onboard extra)")
     p.add_argument("analysis", type=Path, help="analysis TOML file (with [criteria])")
     p.add_argument("--forecast", type=Path, default=None, help="forecast file for the weather windows")
+    p.add_argument("--duration-h", type=float, default=6.0,
+                   help="hours the operation needs, for the weather windows (default 6)")
     p.add_argument("--spectra", type=Path, default=None,
                    help="folder of measured spectrum files the page may pick from (nothing outside it is read)")
     p.add_argument("--port", type=int, default=DEFAULT_PORT, help=f"TCP port (default {DEFAULT_PORT})")
@@ -36,11 +38,13 @@ def run(args, progress) -> int:
         return 2
     if not 0 <= args.port <= 65535:
         raise sk.InputError(f"--port: got {args.port}; expected a TCP port 0-65535")
+    if not (args.duration_h > 0 and args.duration_h < 1e4):
+        raise sk.InputError(f"--duration-h: got {args.duration_h}; expected hours > 0")
     from ._server import serve
     from ._session import OnboardSession
 
     session = OnboardSession.from_analysis_file(args.analysis, spectra_dir=args.spectra, forecast=args.forecast,
-                                                progress=progress)
+                                                duration=args.duration_h * 3600.0, progress=progress)
     try:
         serve(session, host=args.host, port=args.port,
               ready=lambda url: print(f"seakeep onboard: serving {url} (Ctrl-C to stop)", flush=True))
