@@ -2,6 +2,7 @@
 
 * :func:`polar` — utilisation, governing criterion and green/amber/red status of a criteria pack
   over ship headings × speeds in one sea state (one kernel call on a prepared transfer);
+* :func:`prepare_polar` → :class:`PreparedPolar` — the same, prepared once and called per sea state;
 * :func:`polar_grid` — the default grid (5° headings × speeds 0 … service speed in ≤ 1 kn steps);
 * :func:`status_of` — the traffic-light status of utilisations;
 * :class:`ImoGuidance`, :func:`imo_zones`, :func:`encounter_period` — IMO MSC.1/Circ.1228 dangerous
@@ -16,10 +17,11 @@ from ._forecast import read_forecast
 from ._imo import ImoGuidance, encounter_period, imo_zones
 from ._inputs import polar_grid
 from ._plot import plot_polar
-from ._polar import polar, status_of
+from ._polar import PreparedPolar, polar, prepare_polar, status_of
 from ._svg import polar_svg
 from ._windows import weather_windows, windows_table
 from ._windows_plot import plot_windows
 
-__all__ = ["ImoGuidance", "encounter_period", "imo_zones", "plot_polar", "plot_windows", "polar", "polar_grid",
-           "polar_svg", "read_forecast", "status_of", "weather_windows", "windows_table"]
+__all__ = ["ImoGuidance", "PreparedPolar", "encounter_period", "imo_zones", "plot_polar", "plot_windows", "polar",
+           "polar_grid", "polar_svg", "prepare_polar", "read_forecast", "status_of", "weather_windows",
+           "windows_table"]

@@ -155,9 +155,14 @@ def wave_systems(sea_state, period: str = "tp") -> list[tuple[float, float, floa
 def imo_zones(guidance: ImoGuidance, sea_state, psi, speeds, *, dims=("ship_heading", "speed")) -> xr.Dataset:
     """Boolean IMO zones over (ship heading ψ [rad, CCW from east], speed [m/s]) cells in a sea state.
 
-    Returns a Dataset with the boolean variables of :data:`ZONES` over ``dims`` and
-    ``imo_encounter_period`` [s] over (``wave_system``, *dims).
+    Returns a Dataset with the boolean variables of :data:`ZONES` over ``dims``, ``imo_encounter_period``
+    [s] over (``wave_system``, *dims) and the wave systems' Hs, period and direction.
     """
+    return xr.Dataset(**zone_arrays(guidance, sea_state, psi, speeds, dims=dims))
+
+
+def zone_arrays(guidance: ImoGuidance, sea_state, psi, speeds, *, dims=("ship_heading", "speed")) -> dict:
+    """What :func:`imo_zones` returns, as ``{"data_vars", "coords", "attrs"}`` for one Dataset constructor."""
     if not isinstance(guidance, ImoGuidance):
         raise InputError(f"imo must be an ImoGuidance, got {type(guidance).__name__}")
     psi = np.asarray(psi, dtype=float)[:, None]
@@ -196,4 +201,4 @@ def imo_zones(guidance: ImoGuidance, sea_state, psi, speeds, *, dims=("ship_head
               "wave_system_period": ("wave_system", [s[1] for s in systems], {"units": "s"}),
               "wave_system_direction": ("wave_system", [s[2] for s in systems],
                                         {"units": "rad", "long_name": "propagation direction, CCW from east"})}
-    return xr.Dataset(data, coords=coords, attrs=attrs_)
+    return {"data_vars": data, "coords": coords, "attrs": attrs_}

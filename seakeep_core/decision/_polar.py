@@ -9,6 +9,7 @@ criterion turns its response's moments into a utilisation (statistic / allowable
 
 from __future__ import annotations
 
+import attrs
 import numpy as np
 import xarray as xr
 
@@ -16,8 +17,9 @@ from ..conventions import course_deg_true, ms_to_knots
 from ..criteria._units import SI_UNITS, dimension_of, parse_units
 from ..errors import InputError
 from ..statistics import response_moments
-from ._imo import ImoGuidance, imo_zones
+from ._imo import ImoGuidance, zone_arrays
 from ._inputs import (
+    REFERENCES,
     criteria_of,
     headings_of,
     internal_headings,
@@ -136,62 +138,102 @@ def polar(transfers, pack, sea_state, *, speeds, ship_headings=None, reference: 
         Criteria naming responses the transfers lack, speeds not in the transfers, headings the
         transfers do not cover, or a batch of several sea states.
     """
+    prepared = prepare_polar(transfers, pack, speeds=speeds, ship_headings=ship_headings, reference=reference,
+                             amber_from=amber_from, imo=imo, energy_tolerance=energy_tolerance)
+    return prepared(sea_state, course=course, present_speed=present_speed, wave_from=wave_from)
+
+
+def prepare_polar(transfers, pack, *, speeds, ship_headings=None, reference: str = "waves",
+                  amber_from: float = 0.75, imo: ImoGuidance | None = None,
+                  energy_tolerance: float = 1e-3) -> PreparedPolar:
+    """Check and prepare everything of a polar that does not depend on the sea state (arguments of :func:`polar`).
+
+    Returns a :class:`PreparedPolar`; calling it with a sea state gives the polar Dataset. Onboard, where the
+    RAOs and criteria are fixed and the sea state changes, this does the validation and the |H|² pass once.
+    """
     tr = transfer_of(transfers)
     criteria, index, provenance = criteria_of(pack, tr)
-    sea = sea_state_of(sea_state)
-    if np.ndim(sea.variance) == 3:
-        if np.shape(sea.variance)[0] != 1:
-            raise InputError(f"polar takes one sea state, got a batch of {np.shape(sea.variance)[0]}; use "
-                             "weather_windows for a forecast, or SeaState.select(i)")
-        sea = sea.select(0)
-    amber = check_amber(amber_from)
-    angles = headings_of(ship_headings)
-    u = speeds_of(speeds, tr)
-    wave_from_ = wave_from_of(wave_from, sea)
-    psi = internal_headings(angles, reference, wave_from_)
-    per, stat = utilisations(tr, criteria, index, sea, psi, u, energy_tolerance, statistics=True)
-    ds = _dataset(per, [c.key for c in criteria], [c.response for c in criteria], angles, psi, u, reference,
-                  wave_from_, amber)
-    ds["statistic"] = (("criterion", "ship_heading", "speed"), stat,
-                       {"long_name": "statistic of each criterion (SI, units in criterion_units)"})
-    ds = ds.assign_coords(criterion_coords(criteria, units_of(transfers, tr)))
-    ds.attrs.update(provenance)
-    ds.attrs["hs"] = float(4.0 * np.sqrt(np.sum(sea.variance)))
-    if course is not None:
-        present = np.mod(course - (wave_from_ if reference == "waves" else 0.0), 2 * np.pi)
-        ds.attrs["present_heading_deg"] = float(np.rad2deg(present))
-        ds.attrs["present_course_deg"] = float(np.rad2deg(np.mod(course, 2 * np.pi)))
-    if present_speed is not None:
-        ds.attrs["present_speed_kn"] = float(ms_to_knots(present_speed))
-    if imo is not None:
-        zones = imo_zones(imo, sea, psi, u).assign_coords(ship_heading=ds["ship_heading"], speed=ds["speed"])
-        ds = ds.merge(zones, combine_attrs="override")
-        ds.attrs.update(zones.attrs)
-    return ds
+    if reference not in REFERENCES:
+        raise InputError(f"reference must be one of {REFERENCES}, got {reference!r}")
+    if imo is not None and not isinstance(imo, ImoGuidance):
+        raise InputError(f"imo must be an ImoGuidance, got {type(imo).__name__}")
+    return PreparedPolar(tr, tuple(criteria), tuple(index), headings_of(ship_headings), speeds_of(speeds, tr),
+                         reference, check_amber(amber_from), imo, float(energy_tolerance),
+                         criterion_coords(criteria, units_of(transfers, tr)), provenance)
 
 
-def _dataset(per, keys, responses, angles, psi, speeds, reference, wave_from, amber) -> xr.Dataset:
+@attrs.frozen(eq=False)
+class PreparedPolar:
+    """A polar ready for sea states (from :func:`prepare_polar`): ``prepared(sea_state, ...)`` → Dataset."""
+
+    transfer: object
+    criteria: tuple
+    index: tuple
+    angles: np.ndarray
+    speeds: np.ndarray
+    reference: str
+    amber_from: float
+    imo: ImoGuidance | None
+    energy_tolerance: float
+    criterion_coords: dict
+    provenance: dict
+
+    def __call__(self, sea_state, *, course: float | None = None, present_speed: float | None = None,
+                 wave_from: float | None = None) -> xr.Dataset:
+        """The polar Dataset in ``sea_state`` (one sea state; ``course``, ``present_speed``, ``wave_from`` as for
+        :func:`polar`)."""
+        sea = sea_state_of(sea_state)
+        if np.ndim(sea.variance) == 3:
+            if np.shape(sea.variance)[0] != 1:
+                raise InputError(f"polar takes one sea state, got a batch of {np.shape(sea.variance)[0]}; use "
+                                 "weather_windows for a forecast, or SeaState.select(i)")
+            sea = sea.select(0)
+        wave_from_ = wave_from_of(wave_from, sea)
+        psi = internal_headings(self.angles, self.reference, wave_from_)
+        per, stat = utilisations(self.transfer, self.criteria, self.index, sea, psi, self.speeds,
+                                 self.energy_tolerance, statistics=True)
+        attrs_ = {**self.provenance, "reference": self.reference, "wave_from_deg": float(np.rad2deg(wave_from_)),
+                  "amber_from": self.amber_from, "hs": float(4.0 * np.sqrt(np.sum(sea.variance)))}
+        if course is not None:
+            present = np.mod(course - (wave_from_ if self.reference == "waves" else 0.0), 2 * np.pi)
+            attrs_["present_heading_deg"] = float(np.rad2deg(present))
+            attrs_["present_course_deg"] = float(np.rad2deg(np.mod(course, 2 * np.pi)))
+        if present_speed is not None:
+            attrs_["present_speed_kn"] = float(ms_to_knots(present_speed))
+        zones = zone_arrays(self.imo, sea, psi, self.speeds) if self.imo is not None else None
+        return _dataset(self, per, stat, psi, attrs_, zones)
+
+
+def _dataset(prepared, per, stat, psi, attrs_, zones) -> xr.Dataset:
+    keys = [c.key for c in prepared.criteria]
     utilisation = per.max(axis=0)
     governing = np.where(utilisation > 0, np.asarray(keys)[np.argmax(per, axis=0)], "none")
     convention = ("clockwise from the course into the reference waves (0 head seas, 180 following)"
-                  if reference == "waves" else "true course, clockwise from North")
-    cell = ("ship_heading", "speed")
-    return xr.Dataset(
-        {"utilisation": (cell, utilisation, {"units": "1", "long_name": "maximum normalised response "
-                                             "(statistic / allowable over all criteria)"}),
-         "governing": (cell, governing.astype(str), {"long_name": "governing criterion"}),
-         "per_criterion": (("criterion", *cell), per, {"units": "1", "long_name": "utilisation per criterion"}),
-         "status": (cell, status_of(utilisation, amber), {
-             "long_name": "status (green below amber_from, amber up to 1, red above)",
-             "flag_values": np.array([0, 1, 2], dtype=np.int8), "flag_meanings": "green amber red"})},
-        coords={"ship_heading": ("ship_heading", angles, {"units": "rad", "long_name": f"ship heading, {convention}"}),
-                "heading_deg": ("ship_heading", np.rad2deg(angles), {"units": "degree",
-                                                                     "long_name": f"ship heading, {convention}"}),
-                "course_deg": ("ship_heading", course_deg_true(psi), {"units": "degree",
-                                                                      "long_name": "true course"}),
-                "psi": ("ship_heading", psi, {"units": "rad", "long_name": "ship heading, CCW from east"}),
-                "speed": ("speed", speeds, {"units": "m/s", "long_name": "ship speed"}),
-                "speed_kn": ("speed", ms_to_knots(speeds), {"units": "knot", "long_name": "ship speed"}),
-                "criterion": ("criterion", np.asarray(keys, dtype=str)),
-                "criterion_response": ("criterion", np.asarray(responses, dtype=str))},
-        attrs={"reference": reference, "wave_from_deg": float(np.rad2deg(wave_from)), "amber_from": amber})
+                  if prepared.reference == "waves" else "true course, clockwise from North")
+    cell, angles, speeds = ("ship_heading", "speed"), prepared.angles, prepared.speeds
+    data = {
+        "utilisation": (cell, utilisation, {"units": "1", "long_name": "maximum normalised response "
+                                            "(statistic / allowable over all criteria)"}),
+        "governing": (cell, governing.astype(str), {"long_name": "governing criterion"}),
+        "per_criterion": (("criterion", *cell), per, {"units": "1", "long_name": "utilisation per criterion"}),
+        "statistic": (("criterion", *cell), stat, {"long_name": "statistic of each criterion (SI, units in "
+                                                   "criterion_units)"}),
+        "status": (cell, status_of(utilisation, prepared.amber_from), {
+            "long_name": "status (green below amber_from, amber up to 1, red above)",
+            "flag_values": np.array([0, 1, 2], dtype=np.int8), "flag_meanings": STATUS_MEANINGS})}
+    coords = {
+        "ship_heading": ("ship_heading", angles, {"units": "rad", "long_name": f"ship heading, {convention}"}),
+        "heading_deg": ("ship_heading", np.rad2deg(angles), {"units": "degree",
+                                                             "long_name": f"ship heading, {convention}"}),
+        "course_deg": ("ship_heading", course_deg_true(psi), {"units": "degree", "long_name": "true course"}),
+        "psi": ("ship_heading", psi, {"units": "rad", "long_name": "ship heading, CCW from east"}),
+        "speed": ("speed", speeds, {"units": "m/s", "long_name": "ship speed"}),
+        "speed_kn": ("speed", ms_to_knots(speeds), {"units": "knot", "long_name": "ship speed"}),
+        "criterion": ("criterion", np.asarray(keys, dtype=str)),
+        "criterion_response": ("criterion", np.asarray([c.response for c in prepared.criteria], dtype=str)),
+        **prepared.criterion_coords}
+    if zones is not None:
+        data.update(zones["data_vars"])
+        coords.update(zones["coords"])
+        attrs_.update(zones["attrs"])
+    return xr.Dataset(data, coords=coords, attrs=attrs_)
