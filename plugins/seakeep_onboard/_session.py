@@ -2,7 +2,8 @@
 
 Start-up does the expensive part of the chain once — open the hydro database, solve the motions
 at every polar speed, build the response transfers and prepare them for the statistics kernel.
-Each sea-state update then reruns only :func:`seakeep_core.decision.polar` (one kernel call).
+Each sea-state update then reruns only the polar (``seakeep_core.decision.prepare_polar``, prepared
+once: one kernel call per sea state).
 """
 
 from __future__ import annotations
@@ -72,6 +73,8 @@ class OnboardSession:
         self.windows = windows
         self.amber_from = amber_from
         self.imo = imo
+        self.prepared = sk.decision.prepare_polar(transfers, pack, speeds=self.speeds, reference="north",
+                                                  amber_from=amber_from, imo=imo)
         self._lock = threading.Lock()
         self.updates = 0
         self._apply(initial)
@@ -131,9 +134,7 @@ class OnboardSession:
         start = time.perf_counter()
         with warnings.catch_warnings(record=True) as caught:  # shown on the page (e.g. energy the RAOs miss)
             warnings.simplefilter("always", sk.SeakeepWarning)
-            ds = sk.decision.polar(self.transfers, self.pack, request.sea_state, speeds=self.speeds,
-                                   reference="north", amber_from=self.amber_from, course=request.course,
-                                   present_speed=request.speed, imo=self.imo)
+            ds = self.prepared(request.sea_state, course=request.course, present_speed=request.speed)
         payload = polar_payload(ds, request)
         payload["warnings"] = list(dict.fromkeys(str(w.message) for w in caught))
         svg = sk.decision.polar_svg(ds, size=600, title=f"{self.title}: Hs {ds.attrs['hs']:.2f} m, true courses")
