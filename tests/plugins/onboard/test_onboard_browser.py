@@ -95,22 +95,23 @@ def test_sea_state_update_redraws_the_svg_with_the_new_utilisation(page, server,
     assert page.hosts and set(page.hosts) == {local}, page.hosts
 
 
-@pytest.mark.parametrize(("values", "field"), [
-    ({"sea_hs_m": -1}, "sea_hs_m"),
-    ({"sea_tp_s": "long"}, "sea_tp_s"),
-    ({"spectrum_file": "not-there.nc"}, "spectrum_file"),
-    ({"spectrum_file": "../outside.nc"}, "spectrum_file"),
-])
-def test_bad_form_input_shows_a_clear_message_and_the_page_keeps_working(page, values, field):
-    """The message names the field; the shown polar is not replaced; a good entry afterwards still updates."""
+BAD = [({"sea_hs_m": -1}, "sea_hs_m"), ({"sea_tp_s": "long"}, "sea_tp_s"),
+       ({"spectrum_file": "not-there.nc"}, "spectrum_file"), ({"spectrum_file": "../outside.nc"}, "spectrum_file")]
+
+
+def test_bad_form_input_shows_a_clear_message_and_the_page_keeps_working(page):
+    """Negative Hs, text, a missing file, a path outside the spectra folder: each shows a message naming the
+    field and leaves the shown polar as it was; a good entry afterwards still updates the page."""
     before = page.inner_html("#polar")
-    _submit(page, {"sea_hs_m": 2.0, "sea_tp_s": 8.0, "sea_from_deg": 0.0, **values})
-    page.wait_for_selector("#message.error")
-    assert field in page.inner_text("#message")
-    assert page.get_attribute("#message", "data-field") == field
-    assert page.inner_html("#polar") == before
+    for values, field in BAD:
+        _submit(page, {"sea_hs_m": 2.0, "sea_tp_s": 8.0, "sea_from_deg": 0.0, "spectrum_file": "", **values})
+        page.wait_for_selector(f'#message.error[data-field="{field}"]')
+        assert field in page.inner_text("#message")
+        assert page.inner_html("#polar") == before
+        page.evaluate("document.getElementById('message').className = ''")
     _submit(page, {"sea_hs_m": 2.0, "sea_tp_s": 8.0, "sea_from_deg": 0.0, "spectrum_file": ""})
     page.wait_for_selector("#message.ok")
+    assert page.inner_html("#polar") != before
 
 
 def test_imo_overlays_toggle(page):

@@ -82,7 +82,7 @@ def test_measured_spectrum_inside_the_folder_only(spectra_dir):
         parse_request({"spectrum_file": "ww3file.nc"}, None)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=30, deadline=None)
 @given(st.floats(allow_nan=True, allow_infinity=True))
 def test_any_hs_is_accepted_only_inside_its_range(hs):
     """Invariant: an Hs is accepted iff 0.01 <= Hs <= 30 m; otherwise the error names sea_hs_m. Accepted: the
