@@ -51,16 +51,21 @@ def check_amber(amber_from) -> float:
 def utilisations(tr, criteria, index, sea_state, psi, speeds, energy_tolerance, *, statistics: bool = False):
     """Utilisation [-] per criterion, (criterion, ship_heading, speed[, sea_state]), from one kernel call.
 
-    With ``statistics=True`` returns ``(utilisation, statistic)``, the statistic [SI] of the same shape.
+    With ``statistics=True`` returns ``(utilisation, statistic)``, the statistic [SI] of the same shape; for
+    amplitude kinds (statistic ∝ Hs) it is utilisation × allowable × margin (the criterion contract), so only
+    the probability kinds evaluate their statistic again.
     """
     orders = sorted({n for c in criteria for n in c.required_orders})
     m = response_moments(tr, sea_state, ship_heading=psi, speed=speeds, orders=orders,
                          energy_tolerance=energy_tolerance).values  # (response, ψ, U, [s,] order)
-    per = [{n: m[r, ..., k] for k, n in enumerate(orders)} for r in index]
+    m = np.ascontiguousarray(np.moveaxis(m, -1, 1))  # (response, order, ψ, U, [s]): contiguous per criterion
+    per = [{n: m[r, k] for k, n in enumerate(orders)} for r in index]
     util = np.stack([c.utilisation(mc) for c, mc in zip(criteria, per, strict=True)])
     if not statistics:
         return util
-    return util, np.stack([c.statistic(mc) for c, mc in zip(criteria, per, strict=True)])
+    stat = [u * c.allowable * c.safety_margin if c.allowable_dimensions[0] == "response" else c.statistic(mc)
+            for c, u, mc in zip(criteria, util, per, strict=True)]
+    return util, np.stack(stat)
 
 
 def criterion_coords(criteria, response_units: dict) -> dict:
