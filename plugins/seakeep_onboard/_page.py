@@ -34,7 +34,8 @@ function showCell(c) {
   const d = c.dataset;
   let text = `course ${fmt(d.heading_deg, 3)}°, ${fmt(d.speed_kn, 3)} kn: utilisation ${fmt(d.utilisation, 3)}`
     + ` (${['green', 'amber', 'red'][+d.status]})\\ngoverning: ${d.governing}`;
-  if (d.value !== undefined) text += `: ${fmt(d.value, 3)} / allowable ${fmt(d.allowable, 3)} ${d.units}`;
+  const units = (d.units === '-' || d.units === '1') ? '' : ` ${d.units}`;
+  if (d.value !== undefined) text += `: ${fmt(d.value, 3)} / allowable ${fmt(d.allowable, 3)}${units}`;
   $('cell-info').textContent = text;
   $('cell-info').dataset.utilisation = d.utilisation;
 }

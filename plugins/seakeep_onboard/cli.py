@@ -45,6 +45,9 @@ def run(args, progress) -> int:
 
     session = OnboardSession.from_analysis_file(args.analysis, spectra_dir=args.spectra, forecast=args.forecast,
                                                 duration=args.duration_h * 3600.0, progress=progress)
+    if args.host not in ("127.0.0.1", "localhost", "::1"):
+        print(f"seakeep onboard: listening on {args.host}: every computer that reaches it can see the page and "
+              "change the sea state shown", flush=True)
     try:
         serve(session, host=args.host, port=args.port,
               ready=lambda url: print(f"seakeep onboard: serving {url} (Ctrl-C to stop)", flush=True))
