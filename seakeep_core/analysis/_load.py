@@ -40,6 +40,7 @@ class Analysis:
     criteria: Any
     operability: dict | None
     output: dict
+    polar: dict | None = None
 
 
 def edge_units(params: dict) -> dict:
@@ -159,6 +160,9 @@ def load_analysis(path, *, registry: Registry | None = None) -> Analysis:
     if criteria is not None:
         _check_criteria_responses(checker, criteria, responses)
     output = doc["output"] or checker.table({}, ANALYSIS["output"].schema, "output")
+    from ..decision._analysis import check_polar_table
+
+    polar = check_polar_table(path, doc["polar"], sea_states, criteria)
 
     try:
         hydrodb = open_hydrodb(vessel["hydrodb"], vessel["engine"], registry=registry, **vessel["engine_options"])
@@ -175,7 +179,7 @@ def load_analysis(path, *, registry: Registry | None = None) -> Analysis:
                     else float(np.deg2rad(motions["roll_amplitude_deg"])),
                     responses=responses, sea_states=sea_states, ship_headings=ship_headings,
                     duration=float(stats["duration_s"]), criteria=criteria, operability=doc["operability"],
-                    output=output)
+                    output=output, polar=polar)
 
 
 def _tables(checker: Checker, value, key: str) -> list:

@@ -63,6 +63,10 @@ def _steps(analysis):
         from ._criteria import criteria_steps
 
         steps.extend(criteria_steps(analysis))
+    if analysis.polar is not None:
+        from ..decision._analysis import polar_step
+
+        steps.append(("polar diagrams", polar_step))
     steps.append(("summary", _summary))
     return steps
 

@@ -67,6 +67,16 @@ OPERABILITY = {
     "periods_s": F("numbers", help="period grid for limiting Hs in s"),
     "method": F("string", default="count", choices=("count", "weibull")),
 }
+POLAR = {
+    "sea_states": F("strings", help="names of the [[sea_state]] tables to draw (default: all)"),
+    "reference": F("string", default="waves", choices=("waves", "north"), help="angle frame of the polar"),
+    "heading_step_deg": F("number", default=5.0, **POSITIVE, help="polar heading step in degrees"),
+    "amber_from": F("number", default=0.75, **POSITIVE, help="utilisation from which a cell is amber"),
+    "course_deg": F("number", help="present true course in degrees (marked)"),
+    "speed_kn": F("number", minimum=0.0, help="present speed in knots (marked)"),
+    "ship_length": F("number", **POSITIVE, help="ship length in m for the IMO MSC.1/Circ.1228 zones"),
+    "roll_period_s": F("number", **POSITIVE, help="natural roll period in s (default: from the motions)"),
+}
 OUTPUT = {
     "plots": F("bool", default=True, help="write PNG figures"),
     "netcdf": F("bool", default=True, help="write netCDF tables"),
@@ -83,5 +93,6 @@ ANALYSIS = {
     "statistics": F("table", schema=STATISTICS),
     "criteria": F("table", schema=CRITERIA),
     "operability": F("table", schema=OPERABILITY),
+    "polar": F("table", schema=POLAR, help="polar diagrams (docs/decision.md)"),
     "output": F("table", schema=OUTPUT),
 }
