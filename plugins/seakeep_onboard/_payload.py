@@ -40,7 +40,7 @@ def polar_payload(ds, request) -> dict:
         "zones": {name: grid[name].values.astype(bool).tolist() for name in zone_names(ds)},
         "sea_state": request.description,
         "hs_m": float(ds.attrs["hs"]),
-        "worst": float(np.nanmax(grid["utilisation"].values)),
+        "worst": _finite_or_none(np.nanmax(grid["utilisation"].values)),
     }
     if request.course is not None and request.speed is not None:
         out["marker"] = {"course_deg": request.description.get("course_deg"),

@@ -23,15 +23,10 @@ from ._payload import polar_payload
 
 Progress = Callable[[str, int, int], None]
 
-#: Polar speed step [kn]: the issue's default grid is 0 to service speed in steps of at most 1 kn.
-SPEED_STEP_KN = 1.0
-
-
 def polar_speeds(analysis_speeds) -> np.ndarray:
-    """0 to the largest analysis speed [m/s] in equal steps of at most :data:`SPEED_STEP_KN`."""
+    """The polar speeds [m/s]: 0 to the largest analysis speed in steps of at most 1 kn (issue 11's default)."""
     top = float(np.max(analysis_speeds))
-    n = int(np.ceil(sk.conventions.ms_to_knots(top) / SPEED_STEP_KN - 1e-9))
-    return np.linspace(0.0, top, n + 1) if n > 0 else np.array([0.0])
+    return sk.decision.polar_grid(top)[1] if top > 0 else np.array([0.0])
 
 
 def _noop(step: str, done: int, total: int) -> None:
