@@ -153,3 +153,15 @@ def test_statistic_and_report_units(transfers, criteria, sea_swell):
     assert list(ds["criterion_units"].values) == ["m/s2", "rad"]
     assert list(ds["report_units"].values) == ["m/s2", "deg"]
     np.testing.assert_allclose(ds["report_scale"].values, [1.0, 180 / np.pi])
+
+
+def test_measured_spectrum_dataset(transfers, criteria, data_dir):
+    """A measured 2-D spectrum (WW3 point output, tests/data/onboard/ww3file.nc) as a wavespectra Dataset gives
+    the same polar as its SeaState; the reference waves come from its peak direction."""
+    from seakeep_core import read_spectra
+
+    one = read_spectra(data_dir / "onboard" / "ww3file.nc").isel(time=0, site=0)
+    a = polar(transfers, criteria, one, speeds=SPEED)
+    b = polar(transfers, criteria, SeaState.from_wavespectra(one), speeds=SPEED)
+    xr.testing.assert_identical(a, b)
+    assert a.attrs["hs"] == pytest.approx(float(SeaState.from_wavespectra(one).hs), rel=1e-12)
