@@ -129,7 +129,7 @@ def plot_polar(ds: xr.Dataset, path, *, title: str | None = None, show_imo: bool
         if name not in ds.variables:
             raise InputError(f"plot_polar needs a polar Dataset (from decision.polar); {name!r} is missing")
     north = ds.attrs.get("reference") == "north"
-    fig = _figure((13.0, 6.6))
+    fig = _figure((13.0, 7.0))
     ax = _polar_axes(fig, 121, ds, north)
     top = ax.get_ylim()[1]
     status_map = ListedColormap([COLOURS[0], COLOURS[1], COLOURS[2]])
@@ -144,7 +144,7 @@ def plot_polar(ds: xr.Dataset, path, *, title: str | None = None, show_imo: bool
                mpl.lines.Line2D([], [], color="#1565c0", lw=2.2, marker=">", label="; ".join(wave_labels))]
     if present:
         handles.append(mpl.lines.Line2D([], [], marker="o", color="black", mfc="white", lw=0, label=present))
-    ax.set_title("status (maximum normalised response)", fontsize=11, pad=22)
+    ax.set_title("status (maximum normalised response)", fontsize=11, pad=30)
     # governing criterion
     ax2 = _polar_axes(fig, 122, ds, north)
     keys = list(ds["criterion"].values)
@@ -163,14 +163,14 @@ def plot_polar(ds: xr.Dataset, path, *, title: str | None = None, show_imo: bool
     used = sorted(set(gov.ravel()) - {-1})
     crit_handles = [mpl.patches.Patch(color=colours[k], label=keys[k]) for k in used]
     crit_handles.append(mpl.lines.Line2D([], [], color="black", lw=2.0, label="utilisation = 1"))
-    ax2.set_title("governing criterion", fontsize=11, pad=22)
+    ax2.set_title("governing criterion", fontsize=11, pad=30)
     fig.legend(handles=handles, loc="lower left", bbox_to_anchor=(0.01, 0.0), fontsize=8.5, ncol=2, frameon=False)
     fig.legend(handles=crit_handles, loc="lower right", bbox_to_anchor=(0.99, 0.0), fontsize=8.5, ncol=2,
                frameon=False)
     frame = "true course, North up" if north else "heading relative to the waves, head seas up"
     fig.suptitle(title or f"{ds.attrs.get('criteria_pack', 'criteria')}: Hs {ds.attrs.get('hs', np.nan):.2f} m — "
-                 f"{frame}; radius: speed", fontsize=12)
-    fig.subplots_adjust(left=0.04, right=0.96, top=0.86, bottom=0.2, wspace=0.25)
+                 f"{frame}; radius: speed", fontsize=12, y=0.985)
+    fig.subplots_adjust(left=0.04, right=0.96, top=0.82, bottom=0.2, wspace=0.25)
     path = Path(path)
     fig.savefig(path)
     return path
