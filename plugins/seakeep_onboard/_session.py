@@ -56,10 +56,12 @@ class OnboardSession:
         Utilisation from which a cell is amber [-].
     imo : seakeep_core.decision.ImoGuidance, optional
         Ship length and roll period for the IMO MSC.1/Circ.1228 zones (none drawn without it).
+    ship_headings : array_like, optional
+        Polar true courses [rad, clockwise from North]; default every 5°.
     """
 
     def __init__(self, transfers, pack, *, speeds, initial: Request, title: str, spectra_dir: Path | None = None,
-                 windows=None, amber_from: float = 0.75, imo=None):
+                 windows=None, amber_from: float = 0.75, imo=None, ship_headings=None):
         self.transfers = transfers
         self.pack = pack
         self.speeds = np.asarray(speeds, float)
@@ -69,7 +71,7 @@ class OnboardSession:
         self.amber_from = amber_from
         self.imo = imo
         self.prepared = sk.decision.prepare_polar(transfers, pack, speeds=self.speeds, reference="north",
-                                                  amber_from=amber_from, imo=imo)
+                                                  amber_from=amber_from, imo=imo, ship_headings=ship_headings)
         self._lock = threading.Lock()
         self.updates = 0
         self._apply(initial)
@@ -78,6 +80,9 @@ class OnboardSession:
     def from_analysis_file(cls, path, *, spectra_dir=None, forecast=None, duration: float = 6 * 3600.0,
                            progress: Progress | None = None, **options) -> OnboardSession:
         """Load an analysis TOML and compute everything that does not depend on the sea state.
+
+        The analysis's ``[polar]`` table, when present, sets the first sea state shown, the present course
+        and speed, ``amber_from``, the heading step and the IMO ship length / roll period.
 
         Parameters
         ----------
@@ -112,8 +117,12 @@ class OnboardSession:
         by_key = {r.key: r for r in analysis.responses}
         transfers = sk.prepare_transfer([by_key[key].transfer(rao) for key in labels])
         initial = _initial_request(analysis)
-        lpp = analysis.hydrodb.dataset.attrs.get("lpp")
-        imo = None if lpp is None else sk.decision.ImoGuidance.from_motions(rao, ship_length=float(lpp))
+        table = analysis.polar or {}
+        imo = _imo_guidance(table, analysis.hydrodb.dataset.attrs.get("lpp"), rao)
+        if "amber_from" in table:
+            options.setdefault("amber_from", table["amber_from"])
+        if "heading_step_deg" in table:
+            options.setdefault("ship_headings", np.deg2rad(np.arange(0.0, 360.0, table["heading_step_deg"])))
         windows = None
         if forecast is not None:
             progress("weather windows", 3, steps)
@@ -157,11 +166,25 @@ class OnboardSession:
         return sorted(p.name for p in self.spectra_dir.iterdir() if p.is_file() and not p.name.startswith("."))
 
 
+def _imo_guidance(table: dict, lpp, rao):
+    """IMO zones from ``[polar]`` (ship_length, roll_period_s) or the database's Lpp and the motions' roll period."""
+    length = table.get("ship_length") or lpp
+    if length is None:
+        return None
+    if table.get("roll_period_s"):
+        return sk.decision.ImoGuidance(ship_length=float(length), roll_period=float(table["roll_period_s"]))
+    return sk.decision.ImoGuidance.from_motions(rao, ship_length=float(length))
+
+
 def _initial_request(analysis) -> Request:
-    """The design (linearisation) sea state, else the first [[sea_state]], else a moderate head sea."""
-    name = analysis.linearise_in or next(iter(analysis.sea_states), None)
-    if name is not None:
-        return Request(sea_state=analysis.sea_states[name], description={"analysis_sea_state": name},
-                       course=0.0, speed=0.0)
-    return parse_request({"sea_hs_m": 2.0, "sea_tp_s": 8.0, "sea_from_deg": 0.0, "course_deg": 0.0,
-                          "speed_kn": 0.0})
+    """The first ``[polar]`` sea state, else the design (linearisation) one, else the first [[sea_state]], else a
+    moderate sea; the marker at ``[polar]``'s present course and speed (default 000°, 0 kn)."""
+    table = analysis.polar or {}
+    course_deg, speed_kn = table.get("course_deg") or 0.0, table.get("speed_kn") or 0.0
+    names = table.get("sea_states") or [analysis.linearise_in or next(iter(analysis.sea_states), None)]
+    if names[0] is not None:
+        return Request(sea_state=analysis.sea_states[names[0]], description={
+            "analysis_sea_state": names[0], "course_deg": course_deg % 360.0, "speed_kn": speed_kn},
+            course=float(np.deg2rad(course_deg % 360.0)), speed=float(sk.conventions.knots_to_ms(speed_kn)))
+    return parse_request({"sea_hs_m": 2.0, "sea_tp_s": 8.0, "sea_from_deg": 0.0, "course_deg": course_deg,
+                          "speed_kn": speed_kn})
