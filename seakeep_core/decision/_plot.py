@@ -60,19 +60,34 @@ def _cells(ax, ds, values, cmap, norm):
     return theta[:-1], np.deg2rad(end[order] - start[order]), r, order
 
 
+def _zone_path(theta, width, r, cells):
+    """One compound path (θ, r data coordinates) of the cells' annular sectors, arcs sampled every ≤ 2.5°."""
+    from matplotlib.path import Path as MplPath
+
+    n_arc = max(2, int(np.ceil(np.max(width) / np.deg2rad(2.5))) + 1)
+    verts, codes = [], []
+    for i, j in cells:
+        a = np.linspace(theta[i], theta[i] + width[i], n_arc)
+        ring = np.concatenate([np.column_stack([a, np.full(n_arc, r[j])]),
+                               np.column_stack([a[::-1], np.full(n_arc, r[j + 1])]), [[a[0], r[j]]]])
+        verts.append(ring)
+        codes += [MplPath.MOVETO] + [MplPath.LINETO] * (2 * n_arc - 1) + [MplPath.CLOSEPOLY]
+    return MplPath(np.concatenate(verts), codes)
+
+
 def _zones(ax, ds, theta, width, r, order):
     import matplotlib as mpl
+    from matplotlib.patches import PathPatch
 
     handles = []
     for zone, (colour, _) in ZONE_STYLE.items():
         name = f"imo_{zone}"
         if name not in ds or not ds[name].values.any():
             continue
-        flags = ds[name].values[order]
-        i, j = np.nonzero(flags)
+        cells = list(zip(*np.nonzero(ds[name].values[order]), strict=True))
         with mpl.rc_context({"hatch.color": colour, "hatch.linewidth": 0.9}):
-            ax.bar(theta[i], r[j + 1] - r[j], width=width[i], bottom=r[j], align="edge", fill=False,
-                   hatch=_HATCHES[zone], edgecolor=colour, linewidth=0.0)
+            ax.add_patch(PathPatch(_zone_path(theta, width, r, cells), fill=False, hatch=_HATCHES[zone],
+                                   edgecolor=colour, linewidth=0.0, transform=ax.transData))
         handles.append(mpl.patches.Patch(facecolor="white", edgecolor=colour, hatch=_HATCHES[zone],
                                          label=f"IMO: {ZONE_LABELS[zone]}"))
     return handles
