@@ -7,7 +7,7 @@ Computes the motions at every knot from 0 to 15 kn (a few minutes), then:
 
 * the polar diagram of the SKP merchant-ship criteria in the analysis file's sea + swell, with North up and
   relative to the waves, the IMO MSC.1/Circ.1228 zones and the present course/speed (PNG and SVG);
-* the polar in the most severe record of a measured directional buoy spectrum (NDBC 41010, February 2019,
+* the polar in the record nearest Hs 3 m of a measured directional buoy spectrum (NDBC 41010, February 2019,
   ``spectra/``; MIT-licensed sample files of wavespectra, data from NOAA NDBC);
 * the weather windows of ``forecast.nc`` (made by ``make_forecast.py``) for a 24 h transit at 10–15 kn
   between 200° and 340° true, and the windows table.
@@ -54,8 +54,7 @@ def main(out: Path) -> None:
             print(f"sea + swell, 250° at 12 kn: utilisation {float(cell['utilisation']):.2f} "
                   f"({cell['governing'].item()}), status {int(cell['status'])}")
     measured = sk.SeaState.from_wavespectra(sk.read_spectra(HERE / "spectra" / "41010w2019part.txt.gz"))
-    worst = int(np.argmax(measured.hs))
-    record = measured.select(worst)
+    record = measured.select(int(np.argmin(np.abs(measured.hs - 3.0))))
     north = decision.prepare_polar(transfers, analysis.criteria, speeds=analysis.speeds, reference="north", imo=imo)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", sk.SeakeepWarning)

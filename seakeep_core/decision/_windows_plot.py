@@ -64,7 +64,8 @@ def plot_windows(ds: xr.Dataset, path, *, title: str | None = None) -> Path:
     ax.legend(handles=handles, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=4, fontsize=8.5, frameon=False)
     bx = fig.add_subplot(grid[1], sharex=ax)
     best = ds["best_utilisation"].values
-    bx.step(x, best, where="post", color="black", lw=1.5, label="best utilisation over the allowed cells")
+    bx.step(np.append(x, x[-1] + step), np.append(best, best[-1]), where="post", color="black", lw=1.5,
+            label="best utilisation over the allowed cells")
     bx.axhline(1.0, color=COLOURS[2], lw=1.2, ls="--")
     bx.axhline(amber, color=COLOURS[1], lw=1.2, ls="--")
     bx.set_ylabel("utilisation [-]")
