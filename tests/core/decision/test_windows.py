@@ -44,8 +44,10 @@ def test_windows_from_a_hand_made_forecast():
     """Hs per 3 h step [1, 1.6, 3, 1, 1, 1, 1, 2.5, 1, 1], limit 2 m, 9 h operation: the only window is steps
     3–6 (03 Jan 09:00 to 21:00, 12 h), latest start 12:00; steps 0–1 and 8–9 are workable but too short."""
     hs = [1.0, 1.6, 3.0, 1.0, 1.0, 1.0, 1.0, 2.5, 1.0, 1.0]
+    calls = []
     ds = weather_windows([transfer(np.ones_like)], [CRITERION], forecast(hs, 0.0), duration=9 * 3600.0,
-                         speeds=[0.0], ship_headings=np.deg2rad([0.0, 90.0]))
+                         speeds=[0.0], ship_headings=np.deg2rad([0.0, 90.0]), progress=lambda *a: calls.append(a))
+    assert calls[-1] == ("done", 2, 2) and len(calls) == 3  # progress reported around the one kernel call
     np.testing.assert_allclose(ds["best_utilisation"].values, np.asarray(hs) / 2.0, rtol=1e-12)
     np.testing.assert_array_equal(ds["workable"].values, np.asarray(hs) <= 2.0)
     np.testing.assert_array_equal(ds["fits"].values, [False] * 3 + [True] * 4 + [False] * 3)
