@@ -46,7 +46,7 @@ def main(out: Path) -> None:
                                           imo=imo)
         ds = prepared(analysis.sea_states["sea and swell"], course=course, present_speed=speed)
         title = (f"S-175-like monohull, SKP criteria, sea Hs 3 m Tp 8 s + swell Hs 2 m Tp 13 s — "
-                 f"{'true course, North up' if reference == 'north' else 'relative to the swell, head seas up'}")
+                 f"{'true course, North up' if reference == 'north' else 'relative to the wind sea, head seas up'}")
         decision.plot_polar(ds, out / f"decision_polar_sea_swell_{reference}.png", title=title)
         if reference == "north":
             (out / "decision_polar_sea_swell.svg").write_text(decision.polar_svg(ds), encoding="utf-8")

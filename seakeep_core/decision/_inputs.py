@@ -139,7 +139,17 @@ def speeds_of(speeds, tr: Transfer) -> np.ndarray:
 
 
 def dominant_direction(sea_state) -> float:
-    """Propagation direction θ [rad] carrying the most wave variance (the peak direction)."""
+    """Propagation direction θ [rad] of the dominant waves: the mean direction of the component with the
+    largest Hs for a parametric sea state (``SeaState.from_components`` parameters), else the direction
+    carrying the most wave variance (the peak direction of a measured spectrum)."""
+    p = getattr(sea_state, "parameters", None) or {}
+    if "direction" in p and np.ndim(p["direction"]) == 0:
+        return float(p["direction"])
+    n = 0
+    while f"direction_{n}" in p and f"hs_{n}" in p and np.ndim(p[f"hs_{n}"]) == 0:
+        n += 1
+    if n:
+        return float(p[f"direction_{int(np.argmax([p[f'hs_{i}'] for i in range(n)]))}"])
     v = np.asarray(sea_state.variance, dtype=float)
     per_direction = v.reshape(-1, *v.shape[-2:]).sum(axis=(0, 1))
     if not per_direction.any():
@@ -156,7 +166,7 @@ def internal_headings(angles: np.ndarray, reference: str, wave_from: float) -> n
 
 
 def wave_from_of(wave_from, sea_state) -> float:
-    """The reference wave coming-from direction [rad true]: given, or the sea state's peak direction."""
+    """The reference wave coming-from direction [rad true]: given, or that of the dominant waves."""
     if wave_from is None:
         return float(np.deg2rad(wave_from_deg_true(dominant_direction(sea_state))))
     if not np.isfinite(wave_from):

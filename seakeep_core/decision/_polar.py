@@ -119,7 +119,8 @@ def polar(transfers, pack, sea_state, *, speeds, ship_headings=None, reference: 
     course, present_speed : float, optional
         The ship's present true course [rad, clockwise from North] and speed [m/s], marked on plots.
     wave_from : float, optional
-        Direction the reference waves come from [rad true]; default the sea state's peak direction.
+        Direction the reference waves come from [rad true]; default the mean direction of the component
+        with the largest Hs (parametric sea states) or the peak direction (measured spectra).
     imo : ImoGuidance, optional
         Ship length, roll period and tolerance bands of the IMO MSC.1/Circ.1228 zones.
     energy_tolerance : float

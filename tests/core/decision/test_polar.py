@@ -67,7 +67,7 @@ def test_north_equals_waves_rotated(transfers, criteria, sea_swell):
     """A "waves" polar at angle α is the "north" polar at course D + α (D = reference wave direction)."""
     waves = polar(transfers, criteria, sea_swell, speeds=SPEED, reference="waves")
     d = waves.attrs["wave_from_deg"]
-    assert d == pytest.approx(270.0)  # the sea state's peak direction: the narrow swell from the west
+    assert d == pytest.approx(45.0)  # the component with the largest Hs: the 2.5 m wind sea from the north-east
     north = polar(transfers, criteria, sea_swell, speeds=SPEED, reference="north",
                   ship_headings=np.deg2rad(np.mod(d + waves["heading_deg"].values, 360.0)))
     np.testing.assert_allclose(waves["per_criterion"].values, north["per_criterion"].values, rtol=1e-12)
@@ -81,9 +81,9 @@ def test_north_equals_waves_rotated(transfers, criteria, sea_swell):
 
 
 def test_present_state_attributes(transfers, criteria, sea_swell):
-    """The present course/speed are stored in the polar's frame: course 300° true in swell from 270° is α = 30°."""
+    """The present course/speed are stored in the polar's frame: course 300° true in a sea from 45° is α = 255°."""
     ds = polar(transfers, criteria, sea_swell, speeds=SPEED, course=np.deg2rad(300.0), present_speed=2.5)
-    assert ds.attrs["present_heading_deg"] == pytest.approx(30.0)
+    assert ds.attrs["present_heading_deg"] == pytest.approx(255.0)
     assert ds.attrs["present_course_deg"] == pytest.approx(300.0)
     assert ds.attrs["present_speed_kn"] == pytest.approx(2.5 * 3600 / 1852)
 
@@ -159,9 +159,14 @@ def test_measured_spectrum_dataset(transfers, criteria, data_dir):
     """A measured 2-D spectrum (WW3 point output, tests/data/onboard/ww3file.nc) as a wavespectra Dataset gives
     the same polar as its SeaState; the reference waves come from its peak direction."""
     from seakeep_core import read_spectra
+    from seakeep_core.decision._inputs import dominant_direction
 
     one = read_spectra(data_dir / "onboard" / "ww3file.nc").isel(time=0, site=0)
     a = polar(transfers, criteria, one, speeds=SPEED)
     b = polar(transfers, criteria, SeaState.from_wavespectra(one), speeds=SPEED)
     xr.testing.assert_identical(a, b)
-    assert a.attrs["hs"] == pytest.approx(float(SeaState.from_wavespectra(one).hs), rel=1e-12)
+    sea = SeaState.from_wavespectra(one)
+    assert a.attrs["hs"] == pytest.approx(float(sea.hs), rel=1e-12)
+    peak = sea.direction[np.argmax(sea.variance.sum(axis=0))]
+    assert dominant_direction(sea) == peak
+    assert a.attrs["wave_from_deg"] == pytest.approx(float(np.mod(270.0 - np.rad2deg(peak), 360.0)))
