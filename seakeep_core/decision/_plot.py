@@ -118,6 +118,16 @@ def _marker(ax, ds):
     return None
 
 
+def _contours(ax, theta, r, values, amber):
+    """Utilisation contours drawn piece by piece: a polar axes would join a contour's separate pieces by chords."""
+    import contourpy
+
+    generator = contourpy.contour_generator(theta, r, values, line_type="Separate")
+    for level, style in ((amber, {"color": "#333333", "lw": 1.0, "ls": "--"}), (1.0, {"color": "black", "lw": 2.0})):
+        for line in generator.lines(level):
+            ax.plot(line[:, 0], line[:, 1], **style)
+
+
 def plot_polar(ds: xr.Dataset, path, *, title: str | None = None, show_imo: bool = True) -> Path:
     """Write the polar diagram of ``ds`` (from :func:`polar`) as a PNG (module doc for the layout).
 
@@ -172,12 +182,11 @@ def plot_polar(ds: xr.Dataset, path, *, title: str | None = None, show_imo: bool
     theta_c = np.append(mid, mid[0] + 2 * np.pi)
     util = ds["utilisation"].values[o]
     util = np.vstack([util, util[:1]])
-    contours = ax2.contour(theta_c, ds["speed_kn"].values, util.T, levels=[amber, 1.0], colors=["#333333", "black"],
-                           linewidths=[1.0, 2.0], linestyles=["--", "-"])
-    ax2.clabel(contours, fmt={amber: f"{amber:g}", 1.0: "1"}, fontsize=8)
+    _contours(ax2, theta_c, ds["speed_kn"].values, util.T, amber)
     used = sorted(set(gov.ravel()) - {-1})
     crit_handles = [mpl.patches.Patch(color=colours[k], label=keys[k]) for k in used]
     crit_handles.append(mpl.lines.Line2D([], [], color="black", lw=2.0, label="utilisation = 1"))
+    crit_handles.append(mpl.lines.Line2D([], [], color="#333333", lw=1.0, ls="--", label=f"utilisation = {amber:g}"))
     ax2.set_title("governing criterion", fontsize=11, pad=30)
     fig.legend(handles=handles, loc="lower left", bbox_to_anchor=(0.01, 0.0), fontsize=8.5, ncol=2, frameon=False)
     fig.legend(handles=crit_handles, loc="lower right", bbox_to_anchor=(0.99, 0.0), fontsize=8.5, ncol=2,
