@@ -82,8 +82,10 @@ def polar_case(repeat: int) -> None:
                 k = index[c.response]
                 c.utilisation({0: st.m0[k].values, 1: st.m1[k].values, 2: st.m2[k].values, 4: st.m4[k].values})
 
+    orders = sorted({n for c in criteria for n in c.required_orders})  # what the polar asks the kernel for
+
     def kernel_only():
-        response_moments(prepared_transfer, sea, ship_heading=psi, speed=speeds, orders=(0, 1, 2, 4))
+        response_moments(prepared_transfer, sea, ship_heading=psi, speed=speeds, orders=orders)
 
     t_polar, t_kernel, t_cells = _best(lambda: prepared(sea), kernel_only, cell_by_cell, repeat=repeat)
     n_cells = headings.size * speeds.size
@@ -92,7 +94,7 @@ def polar_case(repeat: int) -> None:
           f"{sea.direction.size} directions, {len(criteria)} criteria, IMO zones")
     print(f"  prepare_transfer + prepare_polar (once): {1e3 * t_prepare:8.1f} ms")
     print(f"  polar update (moments + criteria + status + zones → Dataset): {1e3 * t_polar:8.2f} ms   (goal < 20 ms)")
-    print(f"    of which the moment kernel alone (response_moments): {1e3 * t_kernel:8.2f} ms")
+    print(f"    of which the moment kernel alone (response_moments, orders {orders}): {1e3 * t_kernel:8.2f} ms")
     print(f"  baseline short_term + criteria per cell: {1e3 * per_cell:8.2f} ms/cell × {n_cells} cells = "
           f"{per_cell * n_cells:8.2f} s")
     print(f"  ratio cell-by-cell / polar update: {per_cell * n_cells / t_polar:8.0f}×")
