@@ -64,6 +64,10 @@ _EXPORTS: dict[str, str] = {
     "fit_joint_hs_period": ".longterm",
     "fit_skp": ".skpfit",
     "skp_transfer": ".skpfit",
+    # analysis files
+    "load_analysis": ".analysis",
+    # decision support
+    "polar": ".decision",
     # factories by plugin name
     "response": ".factories",
     "spectrum": ".factories",
@@ -84,8 +88,8 @@ _EXPORTS: dict[str, str] = {
     "ConvergenceError": ".errors",
     "SeakeepWarning": ".errors",
 }
-_SUBMODULES = ("conventions", "criteria", "errors", "longterm", "parsing", "plugins", "plotting", "skpfit",
-               "statistics", "testing", "waves")
+_SUBMODULES = ("conventions", "criteria", "decision", "errors", "longterm", "parsing", "plugins", "plotting",
+               "skpfit", "statistics", "testing", "waves")
 
 __all__ = sorted([*_EXPORTS, *_SUBMODULES, "__version__"])
 

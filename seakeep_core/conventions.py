@@ -131,41 +131,31 @@ def wave_phase_at(point_x, point_y, omega, heading, reference_point=(0.0, 0.0, 0
     return np.exp(-1j * k * (dx * np.cos(heading) + dy * np.sin(heading)))
 
 
-# -- nautical edges: compass directions ⇄ the earth frame ------------------------------------------
-# The earth frame of sea states and ship headings has x towards East and y towards North; angles are
-# counter-clockwise from East. Met-ocean sources and ship's officers speak compass: clockwise from
-# true North, waves and wind *coming from*. These are the only conversions between the two.
+# -- nautical edges (DESIGN.md §5) ------------------------------------------------------------------
+# Inside seakeep the earth frame has x east, y north; a ship heading ψ and a wave propagation direction θ
+# are radians counter-clockwise from east (θ: where the waves travel *towards*). Ship's officers and
+# met-ocean sources speak compass: a course clockwise from true North, waves by where they come *from*.
+# These four helpers are the only place where the two meet.
 
 
-def direction_from_compass(direction_deg, *, coming_from: bool = True):
-    """Compass wave direction [deg, clockwise from true North] → propagation direction θ [rad].
+def course_deg_true(psi):
+    """True course [deg, clockwise from North, in [0, 360)] of a ship heading ψ [rad, CCW from east]."""
+    return np.mod(90.0 - np.rad2deg(np.asarray(psi, dtype=float)), 360.0)
 
-    Parameters
-    ----------
-    direction_deg : array_like
-        Direction [deg true]; the waves come *from* it (``coming_from=True``, the meteorological
-        convention of ERA5, CMEMS and WW3 bulk parameters) or travel *towards* it.
 
-    Returns
-    -------
-    ndarray
-        θ [rad] in [0, 2π), counter-clockwise from East: a swell from the West (270°) gives 0, it
-        travels East.
+def heading_from_course_deg(course_deg):
+    """Ship heading ψ [rad, CCW from east, in [0, 2π)] of a true course [deg, clockwise from North]."""
+    return np.mod(np.deg2rad(90.0 - np.asarray(course_deg, dtype=float)), 2.0 * np.pi)
+
+
+def wave_from_deg_true(theta):
+    """Direction the waves come *from* [deg true, clockwise from North] of a propagation direction θ [rad].
+
+    A swell travelling east (θ = 0) comes from the west: 270°.
     """
-    going_to = np.asarray(direction_deg, dtype=float) + (180.0 if coming_from else 0.0)
-    return wrap_angle(np.deg2rad(90.0 - going_to))
+    return np.mod(270.0 - np.rad2deg(np.asarray(theta, dtype=float)), 360.0)
 
 
-def compass_from_direction(theta, *, coming_from: bool = True):
-    """Propagation direction θ [rad, counter-clockwise from East] → compass direction [deg true]."""
-    going_to = 90.0 - np.rad2deg(np.asarray(theta, dtype=float))
-    return np.mod(going_to - (180.0 if coming_from else 0.0), 360.0)
-
-
-def heading_from_course(course_deg):
-    """True course [deg, clockwise from North] → ship heading ψ [rad, counter-clockwise from East].
-
-    The relative wave heading of DESIGN §2 is then β = θ − ψ: a ship steering 090° in a swell from the
-    West has β = 0, following seas.
-    """
-    return wrap_angle(np.deg2rad(90.0 - np.asarray(course_deg, dtype=float)))
+def direction_from_wave_from_deg(wave_from_deg):
+    """Propagation direction θ [rad, CCW from east, in [0, 2π)] of waves coming from ``wave_from_deg`` [deg true]."""
+    return np.mod(np.deg2rad(270.0 - np.asarray(wave_from_deg, dtype=float)), 2.0 * np.pi)

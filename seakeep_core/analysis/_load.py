@@ -45,6 +45,7 @@ class Analysis:
     output: dict
     checks: Any = None  # PhysicalChecks for solve_motions (those the [checks] table allows are off)
     refine: bool = True
+    polar: dict | None = None
 
 
 def edge_units(params: dict) -> dict:
@@ -164,6 +165,9 @@ def load_analysis(path, *, registry: Registry | None = None) -> Analysis:
     if criteria is not None:
         _check_criteria_responses(checker, criteria, responses)
     output = doc["output"] or checker.table({}, ANALYSIS["output"].schema, "output")
+    from ..decision._analysis import check_polar_table
+
+    polar = check_polar_table(path, doc["polar"], sea_states, criteria)
 
     try:
         hydrodb = open_hydrodb(vessel["hydrodb"], vessel["engine"], registry=registry, **vessel["engine_options"])
@@ -182,7 +186,7 @@ def load_analysis(path, *, registry: Registry | None = None) -> Analysis:
                     else float(np.deg2rad(motions["roll_amplitude_deg"])),
                     responses=responses, sea_states=sea_states, ship_headings=ship_headings,
                     duration=float(stats["duration_s"]), criteria=criteria, operability=doc["operability"],
-                    output=output, checks=checks, refine=bool(motions["refine"]))
+                    output=output, checks=checks, refine=bool(motions["refine"]), polar=polar)
 
 
 def _tables(checker: Checker, value, key: str) -> list:

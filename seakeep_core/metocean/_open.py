@@ -3,7 +3,7 @@
 Whatever the provider, the result has dims ``time`` and either (``lat``, ``lon``) for a grid or
 ``station`` for point output, coordinates ``lat``/``lon`` in degrees (longitudes in [−180, 180)), and
 canonical variables (:mod:`._aliases`) in SI units: heights [m], periods [s], directions as
-propagation directions θ [rad] counter-clockwise from East (conventions.direction_from_compass),
+propagation directions θ [rad] counter-clockwise from East (conventions.direction_from_wave_from_deg),
 spreads [rad]. Each variable records where it came from in ``attrs["source_variable"]``.
 """
 
@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from ..conventions import direction_from_compass
+from ..conventions import direction_from_wave_from_deg
 from ..errors import InputError
 from ._aliases import BUILTIN_ALIASES, Alias, canonical_names, split
 
@@ -116,8 +116,8 @@ def _convert(var: xr.DataArray, alias: Alias, source: str) -> xr.DataArray:
             standard = str(var.attrs.get("standard_name", ""))
             convention = "to" if "to_direction" in standard else "from" if "from_direction" in standard \
                 else alias.direction or "from"
-            out = xr.apply_ufunc(direction_from_compass, degrees, kwargs={"coming_from": convention == "from"},
-                                 dask="allowed")
+            coming_from = degrees if convention == "from" else degrees + 180.0
+            out = xr.apply_ufunc(direction_from_wave_from_deg, coming_from, dask="allowed")
     out = out.astype("float32") if var.dtype == np.float32 else out
     out.attrs = {"units": _UNITS[quantity], "long_name": f"{_LONG[quantity]}, {_PART_LONG[part]}",
                  "source_variable": alias.name}

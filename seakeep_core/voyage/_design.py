@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from ..conventions import DEFAULT_DURATION, heading_from_course
+from ..conventions import DEFAULT_DURATION, heading_from_course_deg
 from ..criteria._design import design_mpe
 from ..criteria._moments import unit_hs_moments
 from ..criteria._weibull import _fit_class, weibull_cdf
@@ -78,7 +78,7 @@ def route_scatter(route: Route, hindcast: xr.Dataset, departures, *, step: float
     factory = model.factory()
     tz = np.asarray(sea[period].values) * period_ratio(factory, "t02") / period_ratio(factory, period)
     hs = np.asarray(sea["hs"].values)
-    beta = np.mod(np.asarray(sea["dir"].values) - heading_from_course(track["course_deg"])[None, :], 2 * np.pi)
+    beta = np.mod(np.asarray(sea["dir"].values) - heading_from_course_deg(track["course_deg"])[None, :], 2 * np.pi)
     width = 2 * np.pi / sectors
     sector = np.floor(np.mod(beta + width / 2, 2 * np.pi) / width).astype(int) % sectors
     weight = np.broadcast_to(track["weight"] / 3600.0 / departures.size, hs.shape)

@@ -22,7 +22,7 @@ import attrs
 import numpy as np
 import xarray as xr
 
-from ..conventions import heading_from_course, ms_to_knots
+from ..conventions import heading_from_course_deg, ms_to_knots
 from ..errors import InputError
 from ..metocean import along_track
 from ._route import Route
@@ -192,7 +192,7 @@ def simulate(route: Route, hindcast: xr.Dataset, transfers: Sequence[xr.DataArra
     parts = _partitions(hindcast)
     names = [v for p in parts for v in p[1:]]
     sea_raw = along_track(hindcast, track["lat_deg"], track["lon_deg"], times, variables=names)
-    psi = heading_from_course(track["course_deg"])
+    psi = heading_from_course_deg(track["course_deg"])
     speeds = np.unique(route.speed)
     speed_index = np.searchsorted(speeds, route.speed[track["leg"]])
     available = np.asarray(transfers[0]["speed"].values, dtype=float) if "speed" in transfers[0].dims else None

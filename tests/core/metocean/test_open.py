@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from seakeep_core.conventions import compass_from_direction, direction_from_compass, heading_from_course
+from seakeep_core.conventions import direction_from_wave_from_deg, heading_from_course_deg, wave_from_deg_true
 from seakeep_core.errors import InputError
 from seakeep_core.metocean import along_track, canonicalise, open_metocean
 
@@ -27,15 +27,14 @@ def _grid(**variables):
 
 
 def test_compass_conversions_a_person_can_check():
-    assert direction_from_compass(270.0) == pytest.approx(0.0, abs=1e-12)  # from the West → towards East
-    assert direction_from_compass(0.0) == pytest.approx(1.5 * np.pi)  # from the North → towards South
-    assert direction_from_compass(0.0, coming_from=False) == pytest.approx(0.5 * np.pi)  # towards North
-    assert heading_from_course(90.0) == pytest.approx(0.0, abs=1e-12)
-    beta = direction_from_compass(270.0) - heading_from_course(90.0)
+    assert direction_from_wave_from_deg(270.0) == pytest.approx(0.0, abs=1e-12)  # from the West → towards East
+    assert direction_from_wave_from_deg(0.0) == pytest.approx(1.5 * np.pi)  # from the North → towards South
+    assert heading_from_course_deg(90.0) == pytest.approx(0.0, abs=1e-12)
+    beta = direction_from_wave_from_deg(270.0) - heading_from_course_deg(90.0)
     assert np.mod(beta, 2 * np.pi) == pytest.approx(0.0, abs=1e-12)  # following seas
-    beta_head = np.mod(direction_from_compass(90.0) - heading_from_course(90.0), 2 * np.pi)
+    beta_head = np.mod(direction_from_wave_from_deg(90.0) - heading_from_course_deg(90.0), 2 * np.pi)
     assert beta_head == pytest.approx(np.pi)  # steering into waves from the East: head seas
-    np.testing.assert_allclose(compass_from_direction(direction_from_compass([0.0, 45.0, 270.0, 359.0])),
+    np.testing.assert_allclose(wave_from_deg_true(direction_from_wave_from_deg([0.0, 45.0, 270.0, 359.0])),
                                [0.0, 45.0, 270.0, 359.0], atol=1e-9)
 
 
@@ -111,7 +110,7 @@ def test_along_track_time_interpolation_and_direction_wrap():
     out = along_track(ds, [50.2, 50.9], [0.1, 1.8], times)
     assert float(out.hs[0, 0]) == pytest.approx(2.0)
     assert float(out.hs[0, 1]) == pytest.approx(1.0)
-    assert compass_from_direction(float(out.dir[0, 0])) == pytest.approx(0.0, abs=1e-9)
+    assert wave_from_deg_true(float(out.dir[0, 0])) == pytest.approx(0.0, abs=1e-9)
     with pytest.raises(InputError, match="leaves the hindcast's grid"):
         along_track(ds, [50.0, 53.0], [0.0, 0.0], times)
     with pytest.raises(InputError, match="does not cover time 2020-01-02T06"):

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import seakeep_core as sk
-from seakeep_core.conventions import heading_from_course
+from seakeep_core.conventions import heading_from_course_deg
 from seakeep_core.errors import InputError
 from seakeep_core.metocean import along_track
 from seakeep_core.voyage import design_values, simulate
@@ -27,7 +27,7 @@ DEPARTURES = np.arange("2001-01-02", "2001-01-08", np.timedelta64(1, "D"), dtype
 
 def _brute_force(route, hindcast, transfers, pack, departures):
     track = route.track(3 * 3600.0)
-    psi = heading_from_course(track["course_deg"])
+    psi = heading_from_course_deg(track["course_deg"])
     wind = lambda hs, tp: sk.spectrum("jonswap", hs=hs, tp=tp, gamma=3.3)  # noqa: E731
     swell = lambda hs, tp: sk.spectrum("jonswap", hs=hs, tp=tp, gamma=5.0)  # noqa: E731
     r_wind, r_swell = period_ratio(wind, "tm10"), period_ratio(swell, "tm10")
