@@ -104,6 +104,59 @@ def route_scatter(route: Route, hindcast: xr.Dataset, departures, *, step: float
         attrs={"exposure_h": route.duration / 3600.0, "n_voyages": int(departures.size), "route": route.name})
 
 
+def route_scatter_from_areas(route: Route, areas: dict, *, step: float = 600.0) -> xr.Dataset:
+    """Time-weighted scatter diagram of a route from sea-area tables (no hindcast needed).
+
+    Parameters
+    ----------
+    route : Route
+        The voyage plan.
+    areas : dict of str to (polygon, ScatterDiagram)
+        Each sea area's boundary (a sequence of (lat, lon) [deg]) and its Hs–period scatter diagram (e.g.
+        ``ScatterDiagram.builtin("iacs-rec34-north-atlantic")`` or one read with ``ScatterDiagram.from_csv``);
+        all diagrams must share their class edges and period kind. Areas should not overlap.
+    step : float
+        Sampling step along the track [s] for the time spent in each area.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``hours`` (``hs``, ``tz``) [h] per voyage, Σ over areas of (time in the area) × (its probability), and
+        ``probability``; ``area_hours`` (``area``) [h]; attrs ``exposure_h`` (the route's duration) and
+        ``covered_fraction`` (the share of the route inside some area; a route more than 1 % outside every
+        area is an error).
+    """
+    if not areas:
+        raise InputError("route_scatter_from_areas needs at least one (polygon, scatter diagram) area")
+    names = list(areas)
+    diagrams = [areas[n][1] for n in names]
+    first = diagrams[0]
+    for name, d in zip(names, diagrams, strict=True):
+        if (d.hs_edges.shape != first.hs_edges.shape or not np.allclose(d.hs_edges, first.hs_edges)
+                or d.period_edges.shape != first.period_edges.shape
+                or not np.allclose(d.period_edges, first.period_edges) or d.period_kind != first.period_kind):
+            raise InputError(f"sea area {name!r}: its scatter diagram's classes differ from {names[0]!r}'s; all "
+                             f"areas must share Hs and period edges and the period kind")
+    spent = route.time_in_areas({n: areas[n][0] for n in names}, step=step)
+    covered = sum(spent.values()) / route.duration
+    if covered < 0.99:  # sampling loses at most one step per boundary crossing
+        raise InputError(f"the route spends {100 * (1 - covered):.1f} % of its {route.duration / 3600:.0f} h outside "
+                         f"every sea area ({', '.join(names)}); add the missing areas")
+    scale = route.duration / sum(spent.values())  # spread the sampling loss at boundaries over the areas
+    hours = sum(scale * spent[n] / 3600.0 * d.probability / d.probability.sum()
+                for n, d in zip(names, diagrams, strict=True))
+    return xr.Dataset(
+        {"hours": (("hs", "tz"), hours, {"units": "h", "long_name": "time per voyage in the class"}),
+         "probability": (("hs", "tz"), hours / hours.sum(), {"units": "1"}),
+         "area_hours": ("area", [spent[n] / 3600.0 for n in names], {"units": "h"}),
+         "hs_edges": ("hs_edge", first.hs_edges, {"units": "m"}), "tz_edges": ("tz_edge", first.period_edges,
+                                                                              {"units": "s"})},
+        coords={"hs": ("hs", first.hs_centres, {"units": "m"}), "tz": ("tz", first.period_centres, {"units": "s"}),
+                "area": names},
+        attrs={"exposure_h": route.duration / 3600.0, "covered_fraction": covered, "route": route.name,
+               "period_kind": first.period_kind})
+
+
 def design_hs(scatter: xr.Dataset, *, return_period_years: float | None = None, exposure: str | None = None,
               sea_state_duration: float = DEFAULT_DURATION, h0="fit") -> xr.Dataset:
     """Design Hs from a route scatter diagram (module docstring: the two rules).
@@ -124,7 +177,7 @@ def design_hs(scatter: xr.Dataset, *, return_period_years: float | None = None, 
         if exposure != "voyage":
             raise InputError(f"exposure must be 'voyage', got {exposure!r}")
         p = sea_state_duration / (scatter.attrs["exposure_h"] * 3600.0)
-    marginal = scatter["hours"].sum(("sector", "tz")).values
+    marginal = scatter["hours"].sum([d for d in scatter["hours"].dims if d != "hs"]).values
     edges = scatter["hs_edges"].values
     cdf = np.cumsum(marginal) / marginal.sum()
     lower = float(edges[np.argmax(marginal > 0)])

@@ -72,3 +72,26 @@ def test_design_responses_against_a_hand_computed_cell(barge_transfers):
         stats = sk.short_term(barge_transfers[r], sea, ship_heading=np.mod(-np.deg2rad(heading), 2 * np.pi),
                               speed=SPEED)
     assert float(out.design_value[r]) == pytest.approx(float(np.squeeze(stats.mpe)), rel=5e-3)
+
+
+def test_scatter_from_areas_weights_the_tables_by_time():
+    """Two halves of an equatorial route in two areas: the hours are the time-weighted sum of their tables and
+    add up to the route's duration; a route partly outside every area is refused."""
+    from seakeep_core.criteria import ScatterDiagram
+    from seakeep_core.voyage import Route, route_scatter_from_areas
+
+    route = Route([(0.0, 0.0), (0.0, 2.0)], speed_kn=10.0)
+    edges_h, edges_t = np.array([0.0, 1.0, 2.0]), np.array([4.0, 6.0, 8.0])
+    west = ScatterDiagram.from_array(np.array([[0.5, 0.5], [0.0, 0.0]]), edges_h, edges_t)
+    east = ScatterDiagram.from_array(np.array([[0.0, 0.0], [0.0, 1.0]]), edges_h, edges_t)
+    areas = {"west": ([(-1, -1), (-1, 1), (1, 1), (1, -1)], west), "east": ([(-1, 1), (-1, 3), (1, 3), (1, 1)], east)}
+    sc = route_scatter_from_areas(route, areas, step=60.0)
+    half = route.duration / 7200.0
+    np.testing.assert_allclose(sc.hours.values, [[0.5 * half, 0.5 * half], [0.0, half]], rtol=0.01)
+    assert float(sc.hours.sum()) == pytest.approx(route.duration / 3600.0, rel=1e-9)
+    assert float(design_hs(sc, exposure="voyage").design_hs) > 0
+    with pytest.raises(InputError, match="outside every sea area"):
+        route_scatter_from_areas(route, {"west": areas["west"]})
+    with pytest.raises(InputError, match="classes differ"):
+        other = ScatterDiagram.from_array(np.ones((2, 2)) / 4, edges_h, edges_t + 1.0)
+        route_scatter_from_areas(route, {"west": areas["west"], "east": (areas["east"][0], other)})
