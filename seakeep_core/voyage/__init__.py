@@ -3,8 +3,9 @@
 * :class:`Route` — great-circle (geodesic) legs, positions and courses at any time, time per sea area.
 * :func:`simulate`, :func:`design_values` — voyages from every departure over a hindcast; success rate;
   design values at a required success rate.
-* :func:`route_scatter` (from a hindcast), :func:`route_scatter_from_areas` (from sea-area tables), :func:`design_hs`, :func:`design_responses` — the route-specific design sea
-  state and the 0030/ND design responses (MPE over the Tp range and headings).
+* :func:`route_scatter` (from a hindcast), :func:`route_scatter_from_areas` (from sea-area tables),
+  :func:`design_hs`, :func:`design_responses` — the route-specific design sea state and the 0030/ND design
+  responses (MPE over the Tp range and headings).
 """
 
 from ._design import design_hs, design_responses, route_scatter, route_scatter_from_areas

@@ -89,7 +89,11 @@ def test_scatter_from_areas_weights_the_tables_by_time():
     half = route.duration / 7200.0
     np.testing.assert_allclose(sc.hours.values, [[0.5 * half, 0.5 * half], [0.0, half]], rtol=0.01)
     assert float(sc.hours.sum()) == pytest.approx(route.duration / 3600.0, rel=1e-9)
-    assert float(design_hs(sc, exposure="voyage").design_hs) > 0
+    iacs = ScatterDiagram.builtin("iacs-rec34-north-atlantic")
+    atlantic = route_scatter_from_areas(route, {"IACS": ([(-5, -5), (-5, 5), (5, 5), (5, -5)], iacs)})
+    np.testing.assert_allclose(atlantic.hours.values, iacs.probability / iacs.probability.sum()
+                               * route.duration / 3600.0, rtol=1e-12)
+    assert 5.0 < float(design_hs(atlantic, return_period_years=10.0).design_hs) < 25.0
     with pytest.raises(InputError, match="outside every sea area"):
         route_scatter_from_areas(route, {"west": areas["west"]})
     with pytest.raises(InputError, match="classes differ"):
