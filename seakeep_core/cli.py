@@ -12,8 +12,8 @@ import warnings
 from pathlib import Path
 
 from . import __version__
-from ._progress import ProgressBar
-from .errors import SeakeepError
+from ._progress import ProgressReporter
+from .errors import InputError, SeakeepError
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -24,7 +24,7 @@ def _parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="run an analysis file and write tables and figures")
     run.add_argument("analysis", type=Path, help="analysis TOML file")
     run.add_argument("--out", type=Path, default=None, help="output folder (default: ./<analysis name>-results)")
-    run.add_argument("--quiet", action="store_true", help="no progress bar")
+    run.add_argument("--quiet", action="store_true", help="no progress report")
     val = sub.add_parser("validate", help="check an analysis file without computing anything")
     val.add_argument("analysis", type=Path)
     sub.add_parser("plugins", help="list the installed plugin components")
@@ -33,7 +33,9 @@ def _parser() -> argparse.ArgumentParser:
     comp = hsub.add_parser("compute", help="compute a database with Capytaine from a hull file (capytaine extra)")
     comp.add_argument("hull", type=Path, help="hull TOML file")
     comp.add_argument("--out", type=Path, default=None, help="output netCDF file (default from the hull file)")
-    comp.add_argument("--quiet", action="store_true")
+    comp.add_argument("--quiet", action="store_true", help="no progress report")
+    comp.add_argument("--jobs", type=int, default=None, metavar="N",
+                      help="parallel Capytaine processes (default: all available cores)")
     info = hsub.add_parser("info", help="summarise a hydro database file")
     info.add_argument("path", type=Path)
     info.add_argument("--engine", default=None)
@@ -45,8 +47,8 @@ def _cmd_run(args) -> int:
 
     analysis = load_analysis(args.analysis)
     out = args.out or Path.cwd() / f"{args.analysis.stem}-results"
-    bar = ProgressBar(enabled=False if args.quiet else None)
-    result = run_analysis(analysis, out, progress=bar)
+    with ProgressReporter(enabled=not args.quiet) as bar:
+        result = run_analysis(analysis, out, progress=bar)
     print(f"seakeep: wrote {len(result.files)} files to {out}")
     for name in result.files:
         print(f"  {name}")
@@ -79,58 +81,65 @@ def _cmd_hydro(args) -> int:
 
     if args.hydro_command == "compute":
         engine = default_registry().get("hydrodb_engine", "capytaine")
-        bar = ProgressBar(enabled=False if args.quiet else None)
-        path = engine.compute(args.hull, args.out, progress=lambda done, total: bar("BEM problems", done, total))
+        if args.jobs is not None and args.jobs < 1:
+            raise InputError(f"--jobs {args.jobs}: expected a number of processes >= 1")
+        with ProgressReporter(enabled=not args.quiet) as bar:
+            path = engine.compute(args.hull, args.out, n_jobs=args.jobs,
+                                  progress=lambda done, total: bar("BEM problems", done, total))
         print(f"seakeep: wrote {path}")
         return 0
     if args.hydro_command == "info":
         from .hydrodb import open_hydrodb
+        from .hydrodb._info import describe_hydrodb
 
-        db = open_hydrodb(args.path, args.engine)
-        ds = db.dataset
-        print(repr(db))
-        for key in ("rho", "g", "water_depth", "reference_point", "lpp", "beam", "draft", "displacement_volume"):
-            if key in ds.attrs:
-                print(f"  {key} = {ds.attrs[key]}")
+        print("\n".join(describe_hydrodb(open_hydrodb(args.path, args.engine))))
         return 0
     print("seakeep hydro: choose a command: compute, info", file=sys.stderr)
     return 2
 
 
-_shown: set[str] = set()
-
-
-def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:
-    """Print each distinct warning once, without the Python source location."""
-    text = str(message)
-    if text not in _shown:
-        _shown.add(text)
-        print(f"seakeep: warning: {text}", file=sys.stderr)
+def _report_warnings(caught: list) -> None:
+    """Print the warnings of a run once each, grouped after everything else (never inside the progress bar)."""
+    counts: dict[str, int] = {}
+    for w in caught:
+        text = str(w.message)
+        counts[text] = counts.get(text, 0) + 1
+    if not counts:
+        return
+    print(f"seakeep: {len(counts)} warning{'s' if len(counts) > 1 else ''}:", file=sys.stderr)
+    for text, n in counts.items():
+        print(f"  - {text}" + (f" (x{n})" if n > 1 else ""), file=sys.stderr)
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of the ``seakeep`` console script; returns the exit code."""
+    """Entry point of the ``seakeep`` console script; returns the exit code.
+
+    Warnings raised while a command runs are collected and printed once each at the end.
+    """
     parser = _parser()
     args = parser.parse_args(argv)
     commands = {"run": _cmd_run, "validate": _cmd_validate, "plugins": _cmd_plugins, "hydro": _cmd_hydro}
     if args.command is None:
         parser.print_help()
         return 2
-    try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("default")
-            warnings.showwarning = _show_warning
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        try:
             return commands[args.command](args)
-    except SeakeepError as exc:
-        print(f"seakeep: error: {exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print("seakeep: interrupted", file=sys.stderr)
-        return 1
-    except Exception:
-        print("seakeep: internal error (please report it with the traceback below)", file=sys.stderr)
-        traceback.print_exc()
-        return 1
+        except SeakeepError as exc:
+            _report_warnings(caught)
+            caught.clear()
+            print(f"seakeep: error: {exc}", file=sys.stderr)
+            return 2
+        except KeyboardInterrupt:
+            print("seakeep: interrupted", file=sys.stderr)
+            return 1
+        except Exception:
+            print("seakeep: internal error (please report it with the traceback below)", file=sys.stderr)
+            traceback.print_exc()
+            return 1
+        finally:
+            _report_warnings(caught)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -7,6 +7,15 @@ from pathlib import Path
 import numpy as np
 
 ROTATIONS = ("roll", "pitch", "yaw")
+#: resolution of the PNG figures [dots per inch]: sharp in a report at the figures' 6–10 inch widths
+DPI = 110
+
+
+def save_figure(fig, path) -> Path:
+    """Write ``fig`` as PNG at :data:`DPI` with fast zlib compression (same pixels, ~4× faster)."""
+    path = Path(path)
+    fig.savefig(path, dpi=DPI, pil_kwargs={"compress_level": 1})
+    return path
 
 
 def _pyplot():
@@ -51,31 +60,34 @@ def plot_rao(rao, path, *, dofs=("heave", "roll", "pitch"), headings_deg=None, s
         Which speed of the RAO to draw.
     """
     plt = _pyplot()
-    fig, axes = plt.subplots(2, len(dofs), figsize=(4.2 * len(dofs), 6.4), sharex=True, squeeze=False)
+    fig, axes = plt.subplots(2, len(dofs), figsize=(3.3 * len(dofs), 5.6), sharex=True, squeeze=False,
+                             layout="constrained")
     period = 2 * np.pi / rao.omega
     for col, dof in enumerate(dofs):
         for j in _heading_indices(rao, headings_deg):
             values = rao.data.sel(dof=dof).values[:, j, speed_index]
             amp, unit = _amplitude(values, dof)
             label = f"β = {np.rad2deg(rao.heading[j]):.0f}°"
-            axes[0, col].plot(period, amp, label=label)
-            axes[1, col].plot(period, np.rad2deg(np.angle(values)), ".", ms=3, label=label)
-        axes[0, col].set_title(dof)
+            line, = axes[0, col].plot(period, amp, lw=1.2, label=label)
+            axes[1, col].plot(period, np.rad2deg(np.angle(values)), ".", ms=2, color=line.get_color())
+        axes[0, col].set_title(dof, fontsize=10)
         axes[0, col].set_ylabel(f"amplitude [{unit}]")
         axes[1, col].set_ylabel("phase [deg]")
         axes[1, col].set_xlabel("wave period [s]")
         axes[1, col].set_ylim(-180, 180)
+        axes[1, col].set_yticks(np.arange(-180, 181, 90))
         axes[1, col].set_xlim(0, min(30.0, period.max()))
         for ax in axes[:, col]:
             ax.grid(True, alpha=0.3)
-    axes[0, 0].legend(fontsize=8)
+            ax.tick_params(labelsize=8)
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncols=len(labels), fontsize=8,
+               title="wave heading (180° head seas)", title_fontsize=8)
     speed = rao.speed[speed_index]
-    fig.suptitle(title or f"Motion RAOs at U = {speed:.2f} m/s ({speed / 0.514444:.1f} kn)")
-    fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path, dpi=110)
+    fig.suptitle(title or f"Motion RAOs at U = {speed:.2f} m/s ({speed / 0.514444:.1f} kn)", fontsize=10)
+    save_figure(fig, path)
     plt.close(fig)
-    return path
+    return Path(path)
 
 
 def plot_rao_comparison(raos: dict, path, *, dof: str = "roll", heading=None, speed_index: int = 0) -> Path:
@@ -92,7 +104,6 @@ def plot_rao_comparison(raos: dict, path, *, dof: str = "roll", heading=None, sp
     ax.grid(True, alpha=0.3)
     ax.legend()
     fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path)
     plt.close(fig)
-    return path
+    return Path(path)

@@ -10,6 +10,7 @@ schema (e^{+iωt}, ship axes with z = 0 at the keel, x = 0 at the aft perpendicu
 
 from __future__ import annotations
 
+import math
 import os
 import time
 import warnings
@@ -83,16 +84,52 @@ def _problems(cpt, spec: HullSpec, body) -> list:
     return problems
 
 
-def _solve(cpt, problems, progress: Callable[[int, int], None] | None) -> list:
+def default_jobs() -> int:
+    """Parallel Capytaine processes by default: the CPU cores available to this process (1 without joblib)."""
+    try:
+        import joblib  # noqa: F401  (Capytaine's parallel solve needs it)
+    except ImportError:
+        return 1
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def _chunks(problems: list, n_jobs: int, n_reports: int = 10) -> list[list]:
+    """Problems in about ``n_reports`` batches of whole frequencies (a multiple of ``n_jobs`` each).
+
+    Capytaine reuses the influence matrices and their LU factors within one frequency, so a frequency
+    is never split; batches of ``n_jobs`` frequencies keep every process busy.
+    """
+    by_omega: dict[float, list] = {}
+    for problem in problems:
+        by_omega.setdefault(float(problem.omega), []).append(problem)
+    groups = list(by_omega.values())
+    size = n_jobs * max(1, math.ceil(len(groups) / (n_reports * n_jobs)))
+    return [[p for g in groups[i:i + size] for p in g] for i in range(0, len(groups), size)]
+
+
+def _solve(cpt, problems, progress: Callable[[int, int], None] | None, n_jobs: int = 1) -> list:
+    """Solve with ``n_jobs`` Capytaine processes, calling ``progress(done, total)`` after each batch."""
     solver = cpt.BEMSolver()
-    results = []
-    for done, problem in enumerate(problems, start=1):
+    options = {"n_jobs": n_jobs, "progress_bar": False, "_check_wavelength": False, "_display_errors": False,
+               "keep_details": False}
+    if n_jobs > 1:
+        options["n_threads"] = 1  # one BLAS thread per process: n_jobs processes share the cores
+    results: list = []
+    for batch in _chunks(problems, n_jobs):
         try:
-            results.append(solver.solve(problem, keep_details=False, _check_wavelength=False))
+            solved = solver.solve_all(batch, **options)
         except Exception as exc:  # Capytaine's own errors → one clear seakeep error
-            raise HydroDBError(f"Capytaine failed on {problem}: {type(exc).__name__}: {exc}") from exc
+            raise HydroDBError(f"Capytaine failed: {type(exc).__name__}: {exc}") from exc
+        failed = [r for r in solved if type(r).__name__.startswith("Failed")]
+        if failed:
+            raise HydroDBError(f"Capytaine failed on {len(failed)} problem(s), the first {failed[0].problem}: "
+                               f"{getattr(failed[0], 'exception', 'unknown error')}")
+        results += solved
         if progress is not None:
-            progress(done, len(problems))
+            progress(len(results), len(problems))
     return results
 
 
@@ -150,7 +187,8 @@ def to_hydrodb(ds, spec: HullSpec, mesh: HullMesh, stiffness: np.ndarray, partic
     return db
 
 
-def compute_hydrodb(spec: HullSpec, *, progress: Callable[[int, int], None] | None = None) -> HydroDB:
+def compute_hydrodb(spec: HullSpec, *, progress: Callable[[int, int], None] | None = None,
+                    n_jobs: int | None = None) -> HydroDB:
     """Mesh and solve a validated hull description with Capytaine; the HydroDB is not validated.
 
     Parameters
@@ -158,7 +196,10 @@ def compute_hydrodb(spec: HullSpec, *, progress: Callable[[int, int], None] | No
     spec : HullSpec
         From :func:`load_hull_file`.
     progress : callable, optional
-        Called as ``progress(done, total)`` after each solved BEM problem.
+        Called as ``progress(done, total)`` [problems] after each batch of solved BEM problems (about
+        every 10 %).
+    n_jobs : int, optional
+        Capytaine processes solving in parallel (joblib); default :func:`default_jobs`.
 
     Returns
     -------
@@ -176,16 +217,18 @@ def compute_hydrodb(spec: HullSpec, *, progress: Callable[[int, int], None] | No
                       "8 panel radii); refine [mesh] panel_size or lower omega_max", SeakeepWarning,
                       stacklevel=3)
     stiffness, particulars = _hydrostatics(cpt, spec, mesh)
-    results = _solve(cpt, _problems(cpt, spec, body), progress)
+    n_jobs = default_jobs() if n_jobs is None else int(n_jobs)
+    results = _solve(cpt, _problems(cpt, spec, body), progress, n_jobs)
     ds = cpt.assemble_dataset(results, hydrostatics=False)
     source = {"engine": "capytaine", "file": spec.path, "capytaine_version": cpt.__version__,
               "hull_kind": spec.kind, "hull_panels": mesh.hull.nb_faces,
               "lid_panels": 0 if mesh.lid is None else mesh.lid.nb_faces,
-              "compute_seconds": f"{time.perf_counter() - start:.1f}"}
+              "compute_seconds": f"{time.perf_counter() - start:.1f}", "compute_jobs": n_jobs}
     return to_hydrodb(ds, spec, mesh, stiffness, particulars, source=source)
 
 
-def compute_hull_file(hull_file, out=None, *, progress: Callable[[int, int], None] | None = None) -> Path:
+def compute_hull_file(hull_file, out=None, *, progress: Callable[[int, int], None] | None = None,
+                      n_jobs: int | None = None) -> Path:
     """Compute a hydro database with Capytaine from a hull TOML file and write seakeep netCDF.
 
     Parameters
@@ -195,7 +238,9 @@ def compute_hull_file(hull_file, out=None, *, progress: Callable[[int, int], Non
     out : str or Path, optional
         Output netCDF file; default ``[output] file`` of the hull file (``<name>.nc`` beside it).
     progress : callable, optional
-        Called as ``progress(done, total)`` after each solved BEM problem.
+        Called as ``progress(done, total)`` [problems] after each batch of solved BEM problems.
+    n_jobs : int, optional
+        Capytaine processes solving in parallel; default all available cores (:func:`default_jobs`).
 
     Returns
     -------
@@ -213,7 +258,7 @@ def compute_hull_file(hull_file, out=None, *, progress: Callable[[int, int], Non
         reported as a SeakeepWarning, the database written as computed); nothing is written then.
     """
     spec = load_hull_file(hull_file)
-    db = compute_hydrodb(spec, progress=progress)
+    db = compute_hydrodb(spec, progress=progress, n_jobs=n_jobs)
     hint = ("refine [mesh] panel_size (Capytaine's A and B become symmetric as the panels shrink) or lower "
             "[frequencies] omega_max")
     if not spec.mesh.lid:

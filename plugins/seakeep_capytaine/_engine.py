@@ -384,7 +384,7 @@ class CapytaineEngine(HydroDBEngine):
                                       where=str(path))
 
     @staticmethod
-    def compute(hull_file, out=None, *, progress=None):
+    def compute(hull_file, out=None, *, progress=None, n_jobs=None):
         """Compute a database with Capytaine from a hull TOML file (needs the ``capytaine`` extra).
 
         Parameters
@@ -394,8 +394,10 @@ class CapytaineEngine(HydroDBEngine):
         out : path-like, optional
             Where to write the seakeep netCDF.
         progress : callable, optional
-            Progress callback passed through to the solver loop.
+            ``progress(done, total)`` [BEM problems], called about every 10 % of the solve.
+        n_jobs : int, optional
+            Parallel Capytaine processes; default all available cores.
         """
         from ._compute import compute_hull_file
 
-        return compute_hull_file(hull_file, out, progress=progress)
+        return compute_hull_file(hull_file, out, progress=progress, n_jobs=n_jobs)

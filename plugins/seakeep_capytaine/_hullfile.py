@@ -25,7 +25,7 @@ _KEYS: dict[str, dict[str, tuple[str, ...]]] = {
     "mesh": {"": ("panel_size", "nx", "ny", "nz", "n_girth", "lid", "lid_z", "lid_panel_size")},
     "environment": {"": ("rho", "g", "water_depth")},
     "frequencies": {"": ("omega", "omega_min", "omega_max", "n", "period", "period_min", "period_max",
-                         "zero", "infinite")},
+                         "ranges", "zero", "infinite")},
     "headings": {"": ("heading_deg", "step_deg", "range_deg")},
     "body": {"": ("reference_point", "cog", "mass", "radii_of_gyration")},
     "output": {"": ("file",)},
@@ -244,19 +244,44 @@ def read_offsets(path: Path, *, scale: float = 1.0) -> tuple[tuple[float, np.nda
     return tuple(stations)
 
 
+def _ranges(path: Path, value) -> np.ndarray:
+    """The union of several evenly spaced ω ranges ``[{omega_min, omega_max, n}, ...]`` [rad/s]."""
+    if not isinstance(value, list) or not value or not all(isinstance(v, dict) for v in value):
+        raise AnalysisFileError(f"{path}: [frequencies] ranges = {value!r}: expected a non-empty list of tables "
+                                "{ omega_min = ..., omega_max = ..., n = ... }")
+    parts = []
+    for i, table in enumerate(value):
+        r = _Reader(path, f"frequencies] ranges[{i}", table)
+        unknown = sorted(set(table) - {"omega_min", "omega_max", "n"})
+        if unknown:
+            raise r.fail(unknown[0], table[unknown[0]], "only omega_min, omega_max and n in a range")
+        low = r.number("omega_min", minimum=0.0, required=True)
+        high = r.number("omega_max", minimum=low, required=True)
+        n = r.integer("n", minimum=2)
+        if n is None:
+            raise AnalysisFileError(f"{path}: [frequencies] ranges[{i}] n is missing: expected an integer >= 2")
+        parts.append(np.linspace(low, high, n))
+    omega = np.sort(np.concatenate(parts))
+    # ranges sharing an end point give it once (ends equal to within 1e-9 rad/s)
+    return omega[np.concatenate([[True], np.diff(omega) > 1e-9])]
+
+
 def _frequencies(path: Path, table: dict) -> np.ndarray:
     r = _Reader(path, "frequencies", table)
-    given = [k for k in ("omega", "omega_min", "period", "period_min") if k in table]
+    given = [k for k in ("omega", "omega_min", "period", "period_min", "ranges") if k in table]
     if len(given) != 1:
         raise AnalysisFileError(
             f"{path}: [frequencies] needs exactly one of omega = [...], omega_min/omega_max/n, "
-            f"period = [...] or period_min/period_max/n; got {sorted(table) or 'none'}")
+            f"period = [...], period_min/period_max/n or ranges = [{{omega_min, omega_max, n}}, ...]; "
+            f"got {sorted(table) or 'none'}")
     key = given[0]
-    form = {key} if key in ("omega", "period") else {key, f"{key[:-4]}_max", "n"}
+    form = {key} if key in ("omega", "period", "ranges") else {key, f"{key[:-4]}_max", "n"}
     extra = sorted(set(table) - form - {"zero", "infinite"})
     if extra:
         raise AnalysisFileError(f"{path}: [frequencies] {', '.join(extra)} cannot be combined with {key}; "
                                 f"expected only {', '.join(sorted(form))} (and zero, infinite)")
+    if key == "ranges":
+        return _ranges(path, table[key])
     if key in ("omega", "period"):
         values = r.vector(key, minimum=0.0)
         if values is None:

@@ -106,7 +106,7 @@ class Issc(_PowerExp):
     period_relation : {"skp", "exact"}
         How Tp converts to T1: ``"skp"`` uses SKP's T1 = 0.772 Tp; ``"exact"`` the true peak of this
         form (T1/Tp = (4·691/5)^(1/4)/(2π) = 0.77143). Tz always uses the exact moment ratio
-        Tz/T1 = 2π/(691 π)^(1/4) = 0.99958.
+        Tz/T1 = 2π/(691 π)^(1/4) = 0.9205.
     """
 
     name: ClassVar[str] = "issc"

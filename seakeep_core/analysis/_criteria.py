@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..conventions import ms_to_knots
+from ..conventions import STANDARD_GRAVITY, ms_to_knots
 from ._output import write_csv
 
 
@@ -51,7 +51,14 @@ def _criteria_in_sea_states(analysis, result, out):
 
 
 def _limiting_hs(analysis, result, out):
-    from ..criteria import SKP_PERIODS, limiting_hs, plot_limiting_hs, unit_hs_moments, write_table
+    from ..criteria import (
+        SKP_PERIODS,
+        limiting_hs,
+        plot_limiting_hs,
+        plot_limiting_hs_headings,
+        unit_hs_moments,
+        write_table,
+    )
 
     pack = analysis.criteria
     op = analysis.operability or {}
@@ -70,9 +77,15 @@ def _limiting_hs(analysis, result, out):
         write_table(limiting, out / "limiting_hs.nc")
     scatter = _scatter(analysis)
     if analysis.output["plots"]:
+        ratio = _period_ratio(scatter, period_kind, op.get("spectrum") or "issc")
+        plot_limiting_hs_headings(limiting, out / "limiting_hs_headings.png", scatter=scatter, period_ratio=ratio,
+                                  title=f"{analysis.vessel_name}: limiting Hs ({pack.name}, governing criterion), "
+                                        "long-crested ISSC seas")
         for s, u in enumerate(analysis.speeds):
             plot_limiting_hs(limiting, out / f"limiting_hs_head_{ms_to_knots(u):.0f}kn.png", scatter=scatter,
-                             title=f"{analysis.vessel_name}: limiting Hs, head seas, {ms_to_knots(u):.1f} kn",
+                             period_ratio=ratio, labels=_labels(pack),
+                             title=f"{analysis.vessel_name}: limiting Hs per criterion, head seas, "
+                                   f"{ms_to_knots(u):.1f} kn",
                              ship_heading=np.pi, speed=float(analysis.speeds[s]))
     governing = limiting["governing"].values.ravel()
     names, counts = np.unique(governing.astype(str), return_counts=True)
@@ -81,6 +94,26 @@ def _limiting_hs(analysis, result, out):
     summary.append(f"limiting Hs ({pack.name}, {period_kind.upper()} {periods.min():g}-{periods.max():g} s): "
                    f"min {float(np.min(limiting['limiting_hs'])):.3g} m; governing criterion share: "
                    + ", ".join(f"{n} {c / governing.size:.0%}" for n, c in zip(names, counts, strict=True)))
+
+
+def _labels(pack) -> dict[str, str]:
+    """Readable criterion names for figures: the criterion id in words and its limit in report units."""
+    from ..criteria import criterion_label
+
+    labels = {}
+    for c in pack.criteria:
+        scale = {"g": 1 / STANDARD_GRAVITY, "deg": 180 / np.pi}.get(c.units or "", 1.0)
+        unit = "" if c.units in (None, "-") else f" {c.units}"
+        statistic = {"Rms": "RMS ", "Mpe": "MPE ", "Significant": "sig. "}.get(type(c).__name__, "" if unit else "P ")
+        labels[c.key] = f"{criterion_label(c.key)} ({statistic}≤ {c.allowable * c.safety_margin * scale:.3g}{unit})"
+    return labels
+
+
+def _period_ratio(scatter, period_kind: str, spectrum_name: str) -> float | None:
+    """Scatter period / limiting-Hs period when their kinds differ (from the spectrum family)."""
+    if scatter is None or scatter.period_kind == period_kind:
+        return None
+    return _tp_ratio(spectrum_name, period_kind) / _tp_ratio(spectrum_name, scatter.period_kind)
 
 
 def _write_rms_per_unit_hs(path, moments, period_kind: str) -> None:
@@ -118,7 +151,13 @@ def _scatter(analysis):
 
 
 def _operability(analysis, result, out):
-    from ..criteria import operability, plot_operability_per_criterion, plot_operability_vs_heading, write_table
+    from ..criteria import (
+        operability,
+        plot_operability_per_criterion,
+        plot_operability_polar,
+        plot_operability_vs_heading,
+        write_table,
+    )
 
     scatter = _scatter(analysis)
     op = operability(result.criteria["limiting_hs"], scatter, method=analysis.operability["method"])
@@ -129,9 +168,13 @@ def _operability(analysis, result, out):
     if analysis.output["plots"]:
         plot_operability_vs_heading(op, out / "operability_vs_heading.png",
                                     title=f"{analysis.vessel_name}: operability, all criteria ({scatter.name})")
+        plot_operability_polar(op, out / "operability_polar.png",
+                               title=f"{analysis.vessel_name}: operability [%], all criteria, {scatter.name}\n"
+                                     "ship heading [deg] (180 = head seas) × speed")
         plot_operability_per_criterion(op, out / "operability_per_criterion.png", ship_heading=np.pi,
-                                       speed=float(analysis.speeds[0]),
-                                       title=f"{analysis.vessel_name}: operability per criterion, head seas")
+                                       speed=float(analysis.speeds[0]), labels=_labels(analysis.criteria),
+                                       title=f"{analysis.vessel_name}: operability per criterion, head seas, "
+                                             f"{ms_to_knots(analysis.speeds[0]):.0f} kn")
     all_ = op["operability"].sel(criterion="all")
     summary = result.criteria.setdefault("summary", [])
     summary.append("")

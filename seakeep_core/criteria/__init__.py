@@ -16,12 +16,21 @@ from ._loader import load_pack
 from ._moments import unit_hs_moments
 from ._operability import operability
 from ._pack import CriteriaPack
-from ._plots import plot_limiting_hs, plot_operability_per_criterion, plot_operability_vs_heading
+from ._plots import (
+    criterion_label,
+    plot_limiting_hs,
+    plot_limiting_hs_headings,
+    plot_operability_per_criterion,
+    plot_operability_polar,
+    plot_operability_vs_heading,
+)
 from ._scatter import ScatterDiagram
 from ._tables import write_table
 from ._weibull import fit_weibull, weibull_cdf
 
 __all__ = ["CORE_KINDS", "SKP_PERIODS", "CriteriaPack", "Criterion", "EventRate", "Mpe", "Probability", "Quantile",
-           "Rms", "ScatterDiagram", "Significant", "fit_weibull", "limiting_hs", "load_pack", "operability",
-           "plot_limiting_hs", "plot_operability_per_criterion", "plot_operability_vs_heading", "steepness_limit",
+           "Rms", "ScatterDiagram", "Significant", "criterion_label", "fit_weibull", "limiting_hs", "load_pack",
+           "operability",
+           "plot_limiting_hs", "plot_limiting_hs_headings", "plot_operability_per_criterion", "plot_operability_polar",
+           "plot_operability_vs_heading", "steepness_limit",
            "unit_hs_moments", "weibull_cdf", "write_table"]

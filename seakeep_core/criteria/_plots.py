@@ -1,7 +1,14 @@
-"""PNG charts of limiting wave heights and operability (matplotlib, Agg canvas, no global state)."""
+"""PNG charts of limiting wave heights and operability (matplotlib, Agg canvas, no global state).
+
+Criteria are shown by readable names (:func:`criterion_label`, or the ``labels`` mapping the caller
+passes), ship headings in degrees with head seas (180° for waves along 0°) at the top of polar
+charts, speeds in knots.
+"""
 
 from __future__ import annotations
 
+import math
+from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
@@ -9,14 +16,30 @@ import xarray as xr
 
 from ..conventions import KNOT
 from ..errors import InputError
+from ..plotting import save_figure
 from ._scatter import ScatterDiagram
 
+_WORDS = {"fp": "FP", "ap": "AP", "rms": "RMS", "mpe": "MPE", "acc": "acceleration", "rel": "relative",
+          "all": "all criteria", "steepness": "wave steepness limit"}
 
-def _figure(size=(8.0, 5.5)):
+
+def criterion_label(key: str, labels: Mapping[str, str] | None = None) -> str:
+    """Readable name of a criterion id: ``labels[key]`` if given, else the id in words.
+
+    ``"vertical_acceleration_fp"`` → ``"vertical acceleration FP"``; ``"all"`` → ``"all criteria"``.
+    """
+    key = str(key)
+    if labels and key in labels:
+        return labels[key]
+    words = key.replace(":", " ").replace("@", " at ").replace("_", " ").split()
+    return " ".join(_WORDS.get(w.lower(), w) for w in words) or key
+
+
+def _figure(size=(8.0, 5.0)):
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=size, dpi=100)
+    fig = Figure(figsize=size, layout="constrained")
     FigureCanvasAgg(fig)
     return fig
 
@@ -40,12 +63,35 @@ def _show(dim: str, value) -> str:
     if dim == "ship_heading":
         return f"heading {np.rad2deg(value):.0f}°"
     if dim == "speed":
-        return f"speed {value / KNOT:.1f} kn"
+        return f"{value / KNOT:.1f} kn"
     return f"{dim} {value}"
 
 
+def _finite(values: np.ndarray) -> np.ndarray:
+    return np.where(np.isfinite(values), values, np.nan)
+
+
+def _scatter_ratio(scatter: ScatterDiagram | None, kind: str, period_ratio: float | None) -> tuple[float, str]:
+    if scatter is None or scatter.period_kind == kind:
+        return 1.0, kind
+    if period_ratio is None:
+        raise InputError(f"the scatter diagram is in {scatter.period_kind!r}, the limiting wave heights in "
+                         f"{kind!r}: give period_ratio")
+    return float(period_ratio), scatter.period_kind
+
+
+def _draw_scatter(fig, ax, scatter: ScatterDiagram, colorbar: bool = True) -> None:
+    from matplotlib.colors import LogNorm
+
+    p = np.ma.masked_less_equal(scatter.probability, 0.0)
+    mesh = ax.pcolormesh(scatter.period_edges, scatter.hs_edges, p, cmap="Greys", norm=LogNorm(), alpha=0.45)
+    if colorbar:
+        fig.colorbar(mesh, ax=ax, label=f"probability of occurrence\n({scatter.name})", shrink=0.6, aspect=25)
+
+
 def plot_limiting_hs(limiting: xr.Dataset, path, *, scatter: ScatterDiagram | None = None,
-                     period_ratio: float | None = None, title: str | None = None, **where) -> Path:
+                     period_ratio: float | None = None, title: str | None = None,
+                     labels: Mapping[str, str] | None = None, **where) -> Path:
     """Limiting-Hs curves per criterion and the governing envelope (labelled by criterion).
 
     Parameters
@@ -58,56 +104,93 @@ def plot_limiting_hs(limiting: xr.Dataset, path, *, scatter: ScatterDiagram | No
         Sea area drawn underneath (cell probabilities); the period axis is then the scatter's.
     period_ratio : float, optional
         Scatter period / limiting-Hs period when their kinds differ (e.g. Tz/Tp = 0.710).
+    title : str, optional
+        Figure title.
+    labels : mapping, optional
+        Readable criterion names by criterion id (default :func:`criterion_label`).
     **where
         Values of other dims to show, e.g. ``ship_heading=np.pi`` [rad], ``speed=5.0`` [m/s]
         (nearest; default the first).
     """
     sel, caption = _select(limiting, ("period", "criterion"), **where)
-    kind = limiting.attrs.get("period_kind", "period")
-    ratio = 1.0
-    fig = _figure()
+    ratio, kind = _scatter_ratio(scatter, limiting.attrs.get("period_kind", "period"), period_ratio)
+    fig = _figure((8.5, 5.0))
     ax = fig.add_subplot()
     if scatter is not None:
-        if scatter.period_kind != kind:
-            if period_ratio is None:
-                raise InputError(f"the scatter diagram is in {scatter.period_kind!r}, the limiting wave heights in "
-                                 f"{kind!r}: give period_ratio")
-            ratio = float(period_ratio)
-        from matplotlib.colors import LogNorm
-
-        p = np.ma.masked_less_equal(scatter.probability, 0.0)
-        mesh = ax.pcolormesh(scatter.period_edges, scatter.hs_edges, p, cmap="Blues", norm=LogNorm(), alpha=0.8)
-        fig.colorbar(mesh, ax=ax, label=f"probability of occurrence ({scatter.name})")
-        kind = scatter.period_kind
+        _draw_scatter(fig, ax, scatter)
     x = ratio * sel["period"].values
-    for crit in sel["criterion"].values:
-        y = sel["criterion_limiting_hs"].sel(criterion=crit).values
-        ax.plot(x, np.where(np.isfinite(y), y, np.nan), lw=1.0, ls="--", label=str(crit))
     env = sel["limiting_hs"].values
-    ax.plot(x, np.where(np.isfinite(env), env, np.nan), color="k", lw=2.5, label="limiting Hs")
-    governing = sel["governing"].values
-    start = 0
-    for i in range(1, governing.size + 1):
-        if i == governing.size or governing[i] != governing[start]:
-            mid = (start + i - 1) // 2
-            if np.isfinite(env[mid]):
-                ax.annotate(str(governing[start]), (x[mid], env[mid]), textcoords="offset points", xytext=(0, 6),
-                            ha="center", fontsize=8, fontweight="bold")
-            start = i
-    top = scatter.hs_edges[-1] if scatter is not None else np.nanmax(np.where(np.isfinite(env), env, np.nan)) * 1.5
+    ax.plot(x, _finite(env), color="k", lw=6, alpha=0.3, solid_capstyle="round", label="limiting Hs (lowest)")
+    for crit in sel["criterion"].values:
+        ax.plot(x, _finite(sel["criterion_limiting_hs"].sel(criterion=crit).values), lw=1.4,
+                ls=":" if str(crit) == "steepness" else "-", label=criterion_label(crit, labels))
+    top = scatter.hs_edges[-1] if scatter is not None else np.nanmax(_finite(env)) * 1.5
     ax.set_ylim(0.0, top)
     ax.set_xlim(x.min(), x.max())
     ax.set_xlabel(f"{kind.upper()} [s]")
     ax.set_ylabel("significant wave height Hs [m]")
-    ax.set_title(title or f"limiting significant wave height{' — ' + caption if caption else ''}")
+    fig.suptitle(title or f"limiting significant wave height{' — ' + caption if caption else ''}", fontsize=10)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="upper left")
-    fig.savefig(path)
-    return Path(path)
+    fig.legend(loc="outside right upper", fontsize=8, title="criterion", title_fontsize=8)
+    return save_figure(fig, path)
+
+
+def _headings_to_draw(limiting: xr.Dataset) -> np.ndarray:
+    """Ship headings [rad] to draw: 0–180° when the port and starboard headings give equal limits."""
+    psi = np.asarray(limiting["ship_heading"].values, float)
+    deg = np.round(np.rad2deg(psi) % 360.0, 6)
+    half = deg <= 180.0
+    mirror = [int(np.argmin(np.abs((deg + d + 180.0) % 360.0 - 180.0))) for d in deg]
+    env = np.asarray(limiting["limiting_hs"].transpose("ship_heading", ...).values, float)
+    # 1 %: Capytaine's mirrored panels leave ~1e-3 asymmetries, invisible in the chart
+    symmetric = all(np.allclose(env[i], env[j], rtol=1e-2, equal_nan=True) for i, j in enumerate(mirror))
+    return psi[half] if symmetric and half.any() else psi
+
+
+def plot_limiting_hs_headings(limiting: xr.Dataset, path, *, scatter: ScatterDiagram | None = None,
+                              period_ratio: float | None = None, title: str | None = None) -> Path:
+    """Governing limiting Hs against period for every ship heading: one panel per speed (≤ 3 per row).
+
+    Headings 180–360° are left out when they mirror 0–180° (a port/starboard symmetric ship in
+    long-crested seas gives the same limits); a colour scale gives the heading [deg].
+    """
+    import matplotlib as mpl
+
+    ratio, kind = _scatter_ratio(scatter, limiting.attrs.get("period_kind", "period"), period_ratio)
+    speeds = np.atleast_1d(limiting["speed"].values) if "speed" in limiting.dims else np.array([None])
+    cols = min(3, speeds.size)
+    rows = math.ceil(speeds.size / cols)
+    fig = _figure((3.6 * cols + 1.2, 3.4 * rows + 0.6))
+    axes = fig.subplots(rows, cols, squeeze=False, sharey=True)
+    psi = _headings_to_draw(limiting)
+    cmap = mpl.colormaps["viridis"]
+    norm = mpl.colors.Normalize(0.0, 180.0 if np.rad2deg(psi).max() <= 180.0 else 360.0)
+    for ax, u in zip(axes.flat, speeds, strict=False):
+        sel = limiting["limiting_hs"] if u is None else limiting["limiting_hs"].sel(speed=u)
+        if scatter is not None:
+            _draw_scatter(fig, ax, scatter, colorbar=False)
+        x = ratio * sel["period"].values
+        for p in psi:
+            ax.plot(x, _finite(sel.sel(ship_heading=p).values), lw=1.3, color=cmap(norm(np.rad2deg(p))))
+        ax.set_title("" if u is None else f"{u / KNOT:.1f} kn", fontsize=9)
+        ax.set_xlim(x.min(), x.max())
+        ax.set_xlabel(f"{kind.upper()} [s]")
+        ax.grid(alpha=0.3)
+        ax.tick_params(labelsize=8)
+    for ax in axes[:, 0]:
+        ax.set_ylabel("limiting Hs [m]")
+    top = scatter.hs_edges[-1] if scatter is not None else np.nanmax(_finite(limiting["limiting_hs"].values)) * 1.2
+    axes[0, 0].set_ylim(0.0, top)
+    for ax in axes.flat[speeds.size:]:
+        ax.set_visible(False)
+    fig.colorbar(mpl.cm.ScalarMappable(norm=norm, cmap=cmap), ax=axes, label="ship heading [deg] (180 = head seas)",
+                 shrink=0.9)
+    fig.suptitle(title or "limiting significant wave height, all criteria", fontsize=10)
+    return save_figure(fig, path)
 
 
 def plot_operability_vs_heading(result: xr.Dataset, path, *, criterion: str = "all", title: str | None = None,
-                                **where) -> Path:
+                                labels: Mapping[str, str] | None = None, **where) -> Path:
     """Operability [%] against ship heading [deg], one line per speed [kn]."""
     op = result["operability"]
     if "ship_heading" not in op.dims:
@@ -121,21 +204,64 @@ def plot_operability_vs_heading(result: xr.Dataset, path, *, criterion: str = "a
     speeds = sel["speed"].values if "speed" in sel.dims else [None]
     for s in speeds:
         y = sel.sel(speed=s).values if s is not None else sel.values
-        ax.plot(heading, y, marker="o", label=f"{s / KNOT:.1f} kn" if s is not None else None)
-    ax.set_xlabel("ship heading [deg]")
+        ax.plot(heading, y, marker="o", ms=3, label=f"{s / KNOT:.1f} kn" if s is not None else None)
+    ax.set_xlabel("ship heading [deg] (180 = head seas)")
+    ax.set_xticks(np.arange(0, 361, 45))
     ax.set_ylabel("operability [%]")
     ax.set_ylim(0.0, 100.0)
-    ax.set_title(title or f"operability, criterion {criterion!r}{' — ' + caption if caption else ''}")
+    fig.suptitle(title or f"operability, {criterion_label(criterion, labels)}{' — ' + caption if caption else ''}",
+                 fontsize=10)
     ax.grid(alpha=0.3)
     if speeds[0] is not None:
         ax.legend(title="speed", fontsize=8)
-    fig.savefig(path)
-    return Path(path)
+    return save_figure(fig, path)
+
+
+def plot_operability_polar(result: xr.Dataset, path, *, criterion: str = "all", title: str | None = None,
+                           labels: Mapping[str, str] | None = None) -> Path:
+    """Operability polar: colour = operability [%] over ship heading (angle, 180° at the top) × speed (radius).
+
+    Each ring is one speed [kn] (the lowest innermost, listed in the centre), each sector one ship
+    heading, with the value written in the cell.
+    """
+    op = result["operability"].sel(criterion=criterion)
+    if "ship_heading" not in op.dims or "speed" not in op.dims:
+        raise InputError("the operability polar needs 'ship_heading' and 'speed' dims in the result")
+    op, _ = _select(op, ("ship_heading", "speed"))
+    op = op.transpose("speed", "ship_heading")
+    psi = np.asarray(op["ship_heading"].values, float)
+    order = np.argsort(psi % (2 * np.pi))
+    psi, values = psi[order] % (2 * np.pi), np.asarray(op.values, float)[:, order]
+    gaps = np.diff(np.concatenate([psi, psi[:1] + 2 * np.pi]))
+    edges = np.concatenate([[psi[0] - gaps[-1] / 2], psi + gaps / 2])
+    speeds = np.asarray(op["speed"].values, float) / KNOT
+    radii = 1.2 + np.arange(speeds.size + 1, dtype=float)  # rings of equal width round a hole (room for labels)
+    fig = _figure((6.4, 5.6))
+    ax = fig.add_subplot(projection="polar")
+    mesh = ax.pcolormesh(edges, radii, values, cmap="RdYlGn", vmin=0.0, vmax=100.0, shading="flat",
+                         edgecolors="w", linewidth=0.5)
+    if psi.size * speeds.size <= 150:
+        for i in range(speeds.size):
+            for j, p in enumerate(psi):
+                ax.text(p, radii[i] + 0.5, f"{values[i, j]:.0f}", ha="center", va="center", fontsize=6)
+    ax.set_theta_zero_location("S")
+    ax.set_xticks(np.deg2rad(np.arange(0, 360, 45)))
+    ax.set_yticks([])
+    ax.text(0.0, 0.0, "speed,\ninside out:\n" + "\n".join(f"{s:.0f} kn" for s in speeds), ha="center",
+            va="center", fontsize=7)
+    ax.tick_params(axis="x", labelsize=8)
+    ax.set_ylim(0.0, radii[-1])
+    ax.grid(False)
+    fig.colorbar(mesh, ax=ax, label="operability [%]", shrink=0.8, pad=0.1)
+    fig.suptitle(title or f"operability, {criterion_label(criterion, labels)}: ship heading [deg] × speed",
+                 fontsize=10)
+    return save_figure(fig, path)
 
 
 def plot_operability_per_criterion(result: xr.Dataset, path, *, variable: str | None = None,
-                                   title: str | None = None, **where) -> Path:
-    """Bar chart of operability [%] per criterion (``all`` included).
+                                   title: str | None = None, labels: Mapping[str, str] | None = None,
+                                   **where) -> Path:
+    """Horizontal bars of operability [%] per criterion (``all`` included), readable criterion names.
 
     ``variable`` defaults to ``mission_operability`` when present, else ``operability`` at the
     heading and speed chosen by ``**where`` (nearest; default the first).
@@ -144,15 +270,17 @@ def plot_operability_per_criterion(result: xr.Dataset, path, *, variable: str | 
     if variable not in result:
         raise InputError(f"no variable {variable!r} in the operability result")
     sel, caption = _select(result[variable], ("criterion",), **where)
-    fig = _figure()
+    keys = [str(c) for c in sel["criterion"].values]
+    fig = _figure((8.0, max(3.0, 0.9 + 0.38 * len(keys))))
     ax = fig.add_subplot()
-    names = [str(c) for c in sel["criterion"].values]
-    bars = ax.bar(names, sel.values, color=["k" if n == "all" else "tab:blue" for n in names])
-    ax.bar_label(bars, fmt="%.1f", fontsize=8)
-    ax.set_ylabel(f"{variable.replace('_', ' ')} [%]")
-    ax.set_ylim(0.0, 105.0)
-    ax.tick_params(axis="x", rotation=30, labelsize=8)
-    ax.set_title(title or f"{variable.replace('_', ' ')} per criterion{' — ' + caption if caption else ''}")
-    fig.tight_layout()
-    fig.savefig(path)
-    return Path(path)
+    names = [criterion_label(k, labels) for k in keys]
+    bars = ax.barh(names, sel.values, color=["k" if k == "all" else "tab:blue" for k in keys])
+    ax.bar_label(bars, fmt="%.1f", fontsize=8, padding=2)
+    ax.invert_yaxis()
+    ax.set_xlabel(f"{variable.replace('_', ' ')} [%]")
+    ax.set_xlim(0.0, 108.0)
+    ax.tick_params(axis="y", labelsize=8)
+    ax.grid(axis="x", alpha=0.3)
+    fig.suptitle(title or f"{variable.replace('_', ' ')} per criterion{' — ' + caption if caption else ''}",
+                 fontsize=10)
+    return save_figure(fig, path)

@@ -1,30 +1,65 @@
-"""The CLI's progress bar and top-level commands."""
+"""The CLI's progress report (rich bar on a terminal, plain lines otherwise) and grouped warnings."""
 
 from __future__ import annotations
 
 import io
+import warnings
 
-from seakeep_core import __version__
-from seakeep_core._progress import ProgressBar
-from seakeep_core.cli import main
+from seakeep_core import SeakeepWarning, __version__
+from seakeep_core._progress import ProgressReporter
+from seakeep_core.cli import _report_warnings, main
 
 
-def test_progress_bar_draws_and_finishes_the_line():
+class _Terminal(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+def test_plain_lines_off_a_terminal_about_every_ten_percent():
+    """Off a terminal: a line when a step starts, then about every 10 % of it, with an estimate left."""
+    stream = io.StringIO()  # not a TTY
+    report = ProgressReporter(stream=stream)
+    for done in range(0, 101):
+        report("BEM problems", done, 100)
+    lines = stream.getvalue().splitlines()
+    assert 10 <= len(lines) <= 12
+    assert lines[0].startswith("seakeep: BEM problems: 0/100 (0 %)")
+    assert lines[-1].startswith("seakeep: BEM problems: 100/100 (100 %)")
+    assert any("left" in line for line in lines[1:-1])
+
+
+def test_plain_lines_report_every_new_step():
     stream = io.StringIO()
-    bar = ProgressBar(enabled=True, stream=stream, width=10)
-    bar("motions", 0, 4)
-    bar("statistics", 2, 4)
-    bar("done", 4, 4)
-    text = stream.getvalue()
-    assert "[#####.....] 2/4" in text and "[##########] 4/4" in text
-    assert text.endswith("\n") and text.count("\r") == 3
+    report = ProgressReporter(stream=stream)
+    for n, step in enumerate(("motions", "responses", "summary")):
+        report(step, n, 3)
+    report("done", 3, 3)
+    assert [line.split(":")[1].strip() for line in stream.getvalue().splitlines()] == [
+        "motions", "responses", "summary", "done"]
 
 
-def test_progress_bar_is_silent_when_disabled_or_not_a_tty():
-    stream = io.StringIO()  # StringIO is not a TTY
-    ProgressBar(stream=stream)("motions", 1, 2)
-    ProgressBar(enabled=False, stream=stream)("motions", 1, 2)
-    assert stream.getvalue() == ""
+def test_rich_bar_on_a_terminal_and_silent_when_quiet():
+    terminal = _Terminal()
+    with ProgressReporter(stream=terminal) as report:
+        report("motions", 1, 4)
+        report("done", 4, 4)
+    assert "4/4" in terminal.getvalue() and "seakeep:" not in terminal.getvalue()
+    quiet = io.StringIO()
+    with ProgressReporter(enabled=False, stream=quiet) as report:
+        report("motions", 1, 2)
+    assert quiet.getvalue() == ""
+
+
+def test_warnings_are_grouped_once_at_the_end(capsys):
+    """Each distinct warning is printed once, with its count, after the command's own output."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        for _ in range(3):
+            warnings.warn("grid too coarse", SeakeepWarning, stacklevel=1)
+        warnings.warn("other", SeakeepWarning, stacklevel=1)
+    _report_warnings(caught)
+    err = capsys.readouterr().err.splitlines()
+    assert err == ["seakeep: 2 warnings:", "  - grid too coarse (x3)", "  - other"]
 
 
 def test_version_and_no_command(capsys):

@@ -14,10 +14,13 @@ from seakeep_core.criteria import (
     Mpe,
     Rms,
     ScatterDiagram,
+    criterion_label,
     limiting_hs,
     operability,
     plot_limiting_hs,
+    plot_limiting_hs_headings,
     plot_operability_per_criterion,
+    plot_operability_polar,
     plot_operability_vs_heading,
     write_table,
 )
@@ -42,9 +45,10 @@ def results():
     return lim, sd, operability(lim, sd, period_ratio=0.71, heading_weights=[0.2] * 5, speed_weights=[0.5, 0.5])
 
 
-def check_png(path, width=800, height=550):
+def check_png(path):
+    """A report figure: 600–1400 px wide, 300–1000 px high (5.5–12 × 2.7–9 inches at 110 dpi), with content."""
     image = mpimg.imread(path)
-    assert image.shape[:2] == (height, width)
+    assert 600 <= image.shape[1] <= 1400 and 300 <= image.shape[0] <= 1000, image.shape
     rgb = image[..., :3]
     assert rgb.std() > 0.05  # not a blank canvas
     assert np.mean(rgb.sum(axis=-1) < 2.9) > 0.01  # at least 1 % of the pixels are not white
@@ -57,10 +61,19 @@ def test_limiting_hs_chart(tmp_path, results):
     check_png(plot_limiting_hs(lim, tmp_path / "plain.png", speed=5.0))
     with pytest.raises(InputError, match="give period_ratio"):
         plot_limiting_hs(lim, tmp_path / "x.png", scatter=sd)
+    check_png(plot_limiting_hs_headings(lim, tmp_path / "headings.png", scatter=sd, period_ratio=0.71))
+
+
+def test_readable_criterion_names():
+    """Ids become words (FP/AP/RMS upper case); a caller's mapping wins."""
+    assert criterion_label("vertical_acceleration_fp") == "vertical acceleration FP"
+    assert criterion_label("all") == "all criteria"
+    assert criterion_label("rms", {"rms": "RMS acceleration ≤ 0.05 g"}) == "RMS acceleration ≤ 0.05 g"
 
 
 def test_operability_charts(tmp_path, results):
     _, _, op = results
+    check_png(plot_operability_polar(op, tmp_path / "polar.png"))
     check_png(plot_operability_vs_heading(op, tmp_path / "heading.png"))
     check_png(plot_operability_per_criterion(op, tmp_path / "criteria.png"))
     check_png(plot_operability_per_criterion(op, tmp_path / "one.png", variable="operability", ship_heading=np.pi))
