@@ -69,6 +69,7 @@ _EXPORTS: dict[str, str] = {
     "AnalysisFileError": ".errors",
     "ConvergenceError": ".errors",
     "SeakeepWarning": ".errors",
+    "ForwardSpeedWarning": ".errors",
 }
 _SUBMODULES = ("conventions", "criteria", "errors", "plugins", "plotting", "statistics", "testing", "waves")
 

@@ -37,3 +37,11 @@ class SeakeepWarning(UserWarning):
 
 class PluginWarning(SeakeepWarning):
     """A plugin failed to load; everything else keeps working."""
+
+
+class ForwardSpeedWarning(SeakeepWarning):
+    """Forward speed approximated from a zero-speed database (STF or encounter frequency), and where.
+
+    ``seakeep run`` records these in the run's ``summary.md`` (the analysis file chose the method with
+    ``[motions] speed_method``) instead of printing them; the Python API warns.
+    """

@@ -60,8 +60,10 @@ def plot_rao(rao, path, *, dofs=("heave", "roll", "pitch"), headings_deg=None, s
         Which speed of the RAO to draw.
     """
     plt = _pyplot()
+    # fixed margins (no layout engine: measuring every label costs more than drawing the figure)
     fig, axes = plt.subplots(2, len(dofs), figsize=(3.3 * len(dofs), 5.6), sharex=True, squeeze=False,
-                             layout="constrained")
+                             gridspec_kw={"left": 0.25 / len(dofs), "right": 0.985, "top": 0.9, "bottom": 0.21,
+                                          "wspace": 0.36, "hspace": 0.1})
     period = 2 * np.pi / rao.omega
     for col, dof in enumerate(dofs):
         for j in _heading_indices(rao, headings_deg):
@@ -70,7 +72,7 @@ def plot_rao(rao, path, *, dofs=("heave", "roll", "pitch"), headings_deg=None, s
             label = f"β = {np.rad2deg(rao.heading[j]):.0f}°"
             line, = axes[0, col].plot(period, amp, lw=1.2, label=label)
             axes[1, col].plot(period, np.rad2deg(np.angle(values)), ".", ms=2, color=line.get_color())
-        axes[0, col].set_title(dof, fontsize=10)
+        axes[0, col].set_title(dof, fontsize=10, y=1.0)
         axes[0, col].set_ylabel(f"amplitude [{unit}]")
         axes[1, col].set_ylabel("phase [deg]")
         axes[1, col].set_xlabel("wave period [s]")
@@ -81,10 +83,10 @@ def plot_rao(rao, path, *, dofs=("heave", "roll", "pitch"), headings_deg=None, s
             ax.grid(True, alpha=0.3)
             ax.tick_params(labelsize=8)
     handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="outside lower center", ncols=len(labels), fontsize=8,
+    fig.legend(handles, labels, loc="lower center", ncols=len(labels), fontsize=8, frameon=False,
                title="wave heading (180° head seas)", title_fontsize=8)
     speed = rao.speed[speed_index]
-    fig.suptitle(title or f"Motion RAOs at U = {speed:.2f} m/s ({speed / 0.514444:.1f} kn)", fontsize=10)
+    fig.suptitle(title or f"Motion RAOs at U = {speed:.2f} m/s ({speed / 0.514444:.1f} kn)", fontsize=10, y=0.975)
     save_figure(fig, path)
     plt.close(fig)
     return Path(path)

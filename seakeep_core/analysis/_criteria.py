@@ -81,12 +81,9 @@ def _limiting_hs(analysis, result, out):
         plot_limiting_hs_headings(limiting, out / "limiting_hs_headings.png", scatter=scatter, period_ratio=ratio,
                                   title=f"{analysis.vessel_name}: limiting Hs ({pack.name}, governing criterion), "
                                         "long-crested ISSC seas")
-        for s, u in enumerate(analysis.speeds):
-            plot_limiting_hs(limiting, out / f"limiting_hs_head_{ms_to_knots(u):.0f}kn.png", scatter=scatter,
-                             period_ratio=ratio, labels=_labels(pack),
-                             title=f"{analysis.vessel_name}: limiting Hs per criterion, head seas, "
-                                   f"{ms_to_knots(u):.1f} kn",
-                             ship_heading=np.pi, speed=float(analysis.speeds[s]))
+        plot_limiting_hs(limiting, out / "limiting_hs_head_seas.png", scatter=scatter, period_ratio=ratio,
+                         labels=_labels(pack), by="speed", ship_heading=np.pi,
+                         title=f"{analysis.vessel_name}: limiting Hs per criterion, head seas")
     governing = limiting["governing"].values.ravel()
     names, counts = np.unique(governing.astype(str), return_counts=True)
     summary = result.criteria.setdefault("summary", [])

@@ -49,13 +49,12 @@ def plot_statistics_polar(analysis, result, sea_name: str, path):
     rows = math.ceil(n / cols)
     # fixed margins instead of a layout engine: measuring every label for the layout costs more than the drawing
     height = 3.0 * rows + 1.1
-    fig, axes = plt.subplots(rows, cols, subplot_kw={"projection": "polar"}, figsize=(3.3 * cols, height),
-                             squeeze=False, gridspec_kw={"left": 0.07, "right": 0.93, "wspace": 0.4,
-                                                         "top": 1 - 1.05 / height, "bottom": 0.45 / height,
-                                                         "hspace": 0.38})
+    fig = plt.figure(figsize=(3.3 * cols, height))
+    fig.subplots_adjust(left=0.07, right=0.93, wspace=0.4, top=1 - 1.05 / height, bottom=0.45 / height, hspace=0.38)
+    axes = [fig.add_subplot(rows, cols, i + 1, projection="polar") for i in range(n)]  # only the panels used
     psi = np.append(analysis.ship_headings, analysis.ship_headings[:1] + 2 * np.pi)
     directions = wave_directions(analysis.sea_states[sea_name])
-    for ax, key in zip(axes.flat, keys, strict=False):
+    for ax, key in zip(axes, keys, strict=True):
         stats = result.statistics[(sea_name, key)]
         response = next(r for r in analysis.responses if r.key == key)
         scale, unit = report_units(response.units)
@@ -69,11 +68,9 @@ def plot_statistics_polar(analysis, result, sea_name: str, path):
         ax.set_xticks(np.deg2rad(np.arange(0, 360, 45)))
         ax.tick_params(labelsize=7, pad=1)
         ax.set_rlabel_position(100)
-        ax.set_title(f"{key} [{unit}]", fontsize=9, pad=10)
+        ax.set_title(f"{key} [{unit}]", fontsize=9, y=1.1)  # a fixed y skips matplotlib's costly auto-placement
         _draw_waves(ax, directions, r_max)
-    for ax in axes.flat[n:]:
-        ax.set_visible(False)
-    handles, labels = axes.flat[0].get_legend_handles_labels()
+    handles, labels = axes[0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="lower center", ncols=len(labels), fontsize=8, title="speed",
                title_fontsize=8, frameon=False)
     fig.suptitle(f"{analysis.vessel_name}\nsignificant amplitude (2√m0) vs ship heading [deg], sea state "

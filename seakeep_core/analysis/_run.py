@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable
 from pathlib import Path
 
@@ -9,6 +10,7 @@ import attrs
 import numpy as np
 
 from ..conventions import STANDARD_GRAVITY, ms_to_knots
+from ..errors import ForwardSpeedWarning
 from ._output import atomic_directory, write_csv, write_motions_netcdf, write_rao_table
 
 Progress = Callable[[str, int, int], None]
@@ -23,6 +25,8 @@ class AnalysisResult:
     statistics: dict = attrs.field(factory=dict)
     criteria: dict = attrs.field(factory=dict)
     files: list = attrs.field(factory=list)
+    #: notes on the method for summary.md (forward-speed approximations the analysis file chose)
+    notes: list = attrs.field(factory=list)
 
 
 def _noop(step: str, done: int, total: int) -> None:
@@ -71,10 +75,17 @@ def _motions(analysis, result, out):
     from ..motions import solve_motions
 
     sea = analysis.sea_states.get(analysis.linearise_in) if analysis.linearise_in else None
-    result.motions = solve_motions(analysis.hydrodb, analysis.loading, damping=analysis.damping,
-                                   speeds=analysis.speeds, headings=analysis.headings, omegas=analysis.omegas,
-                                   sea_state=sea, roll_amplitude=analysis.roll_amplitude,
-                                   speed_method=analysis.speed_method)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        result.motions = solve_motions(analysis.hydrodb, analysis.loading, damping=analysis.damping,
+                                       speeds=analysis.speeds, headings=analysis.headings, omegas=analysis.omegas,
+                                       sea_state=sea, roll_amplitude=analysis.roll_amplitude,
+                                       speed_method=analysis.speed_method)
+    for w in caught:  # the chosen forward-speed method is reported in summary.md; anything else is warned
+        if issubclass(w.category, ForwardSpeedWarning):
+            result.notes.append(str(w.message))
+        else:
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
 
 
 def _motion_outputs(analysis, result, out):
@@ -159,5 +170,8 @@ def _summary(analysis, result, out):
         lines.append(f"  {sea_name} / {key}: {np.nanmin(sig):.3g} to {np.nanmax(sig):.3g} {shown}")
     for line in result.criteria.get("summary", []):
         lines.append(line)
+    if result.notes:
+        lines += ["", f"notes on the method ([motions] speed_method = {analysis.speed_method!r}):"]
+        lines += [f"  - {note}" for note in dict.fromkeys(result.notes)]
     lines += ["", "files: " + ", ".join([*sorted(p.name for p in out.iterdir()), "summary.md"])]
     (out / "summary.md").write_text("\n".join(lines) + "\n", encoding="utf-8")

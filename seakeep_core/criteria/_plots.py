@@ -91,8 +91,8 @@ def _draw_scatter(fig, ax, scatter: ScatterDiagram, colorbar: bool = True) -> No
 
 def plot_limiting_hs(limiting: xr.Dataset, path, *, scatter: ScatterDiagram | None = None,
                      period_ratio: float | None = None, title: str | None = None,
-                     labels: Mapping[str, str] | None = None, **where) -> Path:
-    """Limiting-Hs curves per criterion and the governing envelope (labelled by criterion).
+                     labels: Mapping[str, str] | None = None, by: str | None = None, **where) -> Path:
+    """Limiting-Hs curves per criterion over the lowest of them (the governing limit).
 
     Parameters
     ----------
@@ -108,30 +108,54 @@ def plot_limiting_hs(limiting: xr.Dataset, path, *, scatter: ScatterDiagram | No
         Figure title.
     labels : mapping, optional
         Readable criterion names by criterion id (default :func:`criterion_label`).
+    by : str, optional
+        A dim (e.g. ``"speed"``) drawn as small multiples, one panel per value (≤ 3 per row).
     **where
         Values of other dims to show, e.g. ``ship_heading=np.pi`` [rad], ``speed=5.0`` [m/s]
         (nearest; default the first).
     """
-    sel, caption = _select(limiting, ("period", "criterion"), **where)
     ratio, kind = _scatter_ratio(scatter, limiting.attrs.get("period_kind", "period"), period_ratio)
-    fig = _figure((8.5, 5.0))
-    ax = fig.add_subplot()
-    if scatter is not None:
-        _draw_scatter(fig, ax, scatter)
-    x = ratio * sel["period"].values
-    env = sel["limiting_hs"].values
-    ax.plot(x, _finite(env), color="k", lw=6, alpha=0.3, solid_capstyle="round", label="limiting Hs (lowest)")
-    for crit in sel["criterion"].values:
-        ax.plot(x, _finite(sel["criterion_limiting_hs"].sel(criterion=crit).values), lw=1.4,
-                ls=":" if str(crit) == "steepness" else "-", label=criterion_label(crit, labels))
-    top = scatter.hs_edges[-1] if scatter is not None else np.nanmax(_finite(env)) * 1.5
-    ax.set_ylim(0.0, top)
-    ax.set_xlim(x.min(), x.max())
-    ax.set_xlabel(f"{kind.upper()} [s]")
-    ax.set_ylabel("significant wave height Hs [m]")
+    if by is not None and by not in limiting.dims:
+        raise InputError(f"by={by!r} is not a dim of the limiting-Hs result {tuple(limiting.dims)}")
+    values = [None] if by is None else list(limiting[by].values)
+    cols = min(3, len(values))
+    rows = math.ceil(len(values) / cols)
+    fig = _figure((3.5 * cols + 0.6, 3.3 * rows + 1.5) if by else (8.5, 5.0))
+    axes = fig.subplots(rows, cols, squeeze=False, sharey=True)
+    for ax, value in zip(axes.flat, values, strict=False):
+        sub = limiting if by is None else limiting.sel({by: value})
+        sel, caption = _select(sub, ("period", "criterion"), **{k: v for k, v in where.items() if k != by})
+        if scatter is not None:
+            _draw_scatter(fig, ax, scatter, colorbar=False)
+        x = ratio * sel["period"].values
+        env = sel["limiting_hs"].values
+        ax.plot(x, _finite(env), color="k", lw=6, alpha=0.3, solid_capstyle="round", label="limiting Hs (lowest)")
+        for crit in sel["criterion"].values:
+            ax.plot(x, _finite(sel["criterion_limiting_hs"].sel(criterion=crit).values), lw=1.4,
+                    ls=":" if str(crit) == "steepness" else "-", label=criterion_label(crit, labels))
+        ax.set_xlim(x.min(), x.max())
+        ax.set_xlabel(f"{kind.upper()} [s]")
+        ax.grid(alpha=0.3)
+        if by is not None:
+            ax.set_title(_show(by, value), fontsize=9)
+    for ax in axes.flat[len(values):]:
+        ax.set_visible(False)
+    for ax in axes[:, 0]:
+        ax.set_ylabel("significant wave height Hs [m]")
+    top = scatter.hs_edges[-1] if scatter is not None else np.nanmax(_finite(limiting["limiting_hs"].values)) * 1.5
+    axes[0, 0].set_ylim(0.0, top)
     fig.suptitle(title or f"limiting significant wave height{' — ' + caption if caption else ''}", fontsize=10)
-    ax.grid(alpha=0.3)
-    fig.legend(loc="outside right upper", fontsize=8, title="criterion", title_fontsize=8)
+    handles, names = axes[0, 0].get_legend_handles_labels()
+    if scatter is not None:
+        from matplotlib.patches import Patch
+
+        handles.append(Patch(color="0.6", alpha=0.6))
+        names.append(f"sea states ({scatter.name}),\ndarker = more frequent")
+    if by is None:
+        fig.legend(handles, names, loc="outside right upper", fontsize=8, title="criterion", title_fontsize=8)
+    else:
+        fig.legend(handles, names, loc="outside lower center", ncols=3, fontsize=8, title="criterion",
+                   title_fontsize=8)
     return save_figure(fig, path)
 
 

@@ -34,7 +34,7 @@ import numpy as np
 import xarray as xr
 
 from ..conventions import DOFS, encounter_frequency
-from ..errors import HydroDBError, InputError, SeakeepWarning
+from ..errors import ForwardSpeedWarning, HydroDBError, InputError
 from ._hydrodb import HydroDB
 
 METHODS = ("stf", "encounter")
@@ -177,7 +177,7 @@ def _correct(data_vars: dict, zero: xr.Dataset, omega, u, db: HydroDB, where: st
             *data_vars[name].dims)
     if "diffraction" not in zero:
         warnings.warn(f"{where}: the database has no separate diffraction force, so the STF speed term of "
-                      f"the excitation is omitted (zero-speed excitation kept)", SeakeepWarning, stacklevel=4)
+                      f"the excitation is omitted (zero-speed excitation kept)", ForwardSpeedWarning, stacklevel=4)
         return
     heading = zero["heading"].values
     omega_e = encounter_frequency(omega[None, :, None], heading[None, None, :], u[:, None, None],
@@ -187,7 +187,7 @@ def _correct(data_vars: dict, zero: xr.Dataset, omega, u, db: HydroDB, where: st
         warnings.warn(f"{where}: |encounter frequency| below min_encounter_omega = {w_min:.4g} rad/s in "
                       f"{int(small.sum())} (speed, omega, heading) cells; the STF diffraction speed term is "
                       f"evaluated there at |ωe| = {w_min:.4g} rad/s (STF is not valid near ωe = 0)",
-                      SeakeepWarning, stacklevel=4)
+                      ForwardSpeedWarning, stacklevel=4)
     omega_e = np.where(small, np.where(omega_e < 0, -w_min, w_min), omega_e)
     d_dims = ("omega", "heading", "influenced_dof")
     lead = [d for d in zero["diffraction"].dims if d not in d_dims]

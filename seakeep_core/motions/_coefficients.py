@@ -6,7 +6,7 @@ import warnings
 
 import numpy as np
 
-from ..errors import HydroDBError, SeakeepWarning
+from ..errors import ForwardSpeedWarning, HydroDBError
 
 
 def interp_along_omega(omega_db: np.ndarray, values: np.ndarray, omega_e: np.ndarray, low=None) -> np.ndarray:
@@ -86,6 +86,6 @@ def database_at_speeds(db, speeds: np.ndarray, method: str):
     if have.size == 1 and have[0] == 0.0:
         if np.any(speeds > 0):
             warnings.warn(f"hydro database has zero-speed data only: forward speed approximated with "
-                          f"method={method!r} (see docs/hydrodb.md)", SeakeepWarning, stacklevel=4)
+                          f"method={method!r} (see docs/hydrodb.md)", ForwardSpeedWarning, stacklevel=4)
         return db.with_forward_speed(speeds, method=method)
     return db.interp(speed=speeds)

@@ -18,9 +18,8 @@ from seakeep_core.cli import main
 
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "monohull" / "analysis.toml"
 FIGURES = {"rao_0kn.png", "rao_10kn.png", "rao_15kn.png", "polar_design.png", "polar_sea_and_swell.png",
-           "limiting_hs_headings.png", "limiting_hs_head_0kn.png", "limiting_hs_head_10kn.png",
-           "limiting_hs_head_15kn.png", "operability_polar.png", "operability_vs_heading.png",
-           "operability_per_criterion.png"}
+           "limiting_hs_headings.png", "limiting_hs_head_seas.png", "operability_polar.png",
+           "operability_vs_heading.png", "operability_per_criterion.png"}
 
 
 @pytest.fixture(scope="module")

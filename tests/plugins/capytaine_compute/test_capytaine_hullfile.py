@@ -51,6 +51,15 @@ def test_periods_and_explicit_headings(tmp_path):
     assert spec.output == tmp_path / "out" / "x.nc"
 
 
+RANGES = "ranges = [{ omega_min = 0.1, omega_max = 0.3, n = 3 }, { omega_min = 0.3, omega_max = 0.32, n = 5 }]"
+
+
+def test_frequency_ranges_are_joined_without_duplicates(tmp_path):
+    """Several evenly spaced ranges form one sorted grid; a shared end point is computed once."""
+    spec = load_hull_file(write(tmp_path, BOX.replace("omega_min = 0.5\nomega_max = 1.5\nn = 3", RANGES)))
+    np.testing.assert_allclose(spec.omega, [0.1, 0.2, 0.3, 0.305, 0.31, 0.315, 0.32])
+
+
 def test_heading_step_and_range(tmp_path):
     spec = load_hull_file(write(tmp_path, BOX + "[headings]\nstep_deg = 30\nrange_deg = [0, 350]\n"))
     np.testing.assert_allclose(np.rad2deg(spec.heading), np.arange(0, 331, 30))
@@ -71,6 +80,13 @@ def test_heading_step_and_range(tmp_path):
     (lambda t: t.replace("omega_max = 1.5", "omega_max = 0.2"), r"omega_max = 0.2: expected a number > 0.5"),
     (lambda t: t.replace("n = 3", "n = 3\nperiod = [5.0]"), r"needs exactly one of"),
     (lambda t: t.replace("n = 3", "n = 3\nperiod_max = 5.0"), r"period_max cannot be combined with omega_min"),
+    (lambda t: t.replace("omega_min = 0.5\nomega_max = 1.5\nn = 3", "ranges = [{ omega_min = 0.5, n = 3 }]"),
+     r"\[frequencies\] ranges\[0\] omega_max is missing"),
+    (lambda t: t.replace("omega_min = 0.5\nomega_max = 1.5\nn = 3", "ranges = [{ omega_min = 0.5, omega_max = 1, "
+                         "n = 3, step = 1 }]"), r"ranges\[0\] step = 1: expected only omega_min, omega_max and n"),
+    (lambda t: t.replace("omega_min = 0.5\nomega_max = 1.5\nn = 3", "ranges = [0.5, 1.0]"),
+     r"ranges = \[0.5, 1.0\]: expected a non-empty list of tables"),
+    (lambda t: t.replace("n = 3", "n = 3\nranges = []"), r"needs exactly one of"),
     (lambda t: t + "[headings]\nheading_deg = [0, 360]\n", r"heading_deg = \[0, 360\]: expected angles in \[0, 360\)"),
     (lambda t: t + "[headings]\nstep_deg = 0\n", r"step_deg = 0: expected a number > 0"),
     (lambda t: t + "[body]\nreference_point = [10.0, 1.0, 2.0]\n", r"reference_point.*centre plane \(y = 0\)"),
