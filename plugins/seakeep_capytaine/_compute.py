@@ -118,6 +118,8 @@ def _solve(cpt, problems, progress: Callable[[int, int], None] | None, n_jobs: i
     if n_jobs > 1:
         options["n_threads"] = 1  # one BLAS thread per process: n_jobs processes share the cores
     results: list = []
+    if progress is not None:
+        progress(0, len(problems))  # the total is known (and shown) before the first, slowest batch
     for batch in _chunks(problems, n_jobs):
         try:
             solved = solver.solve_all(batch, **options)

@@ -66,8 +66,10 @@ def _limiting_hs(analysis, result, out):
     periods = np.asarray(op.get("periods_s") or SKP_PERIODS, float)
     labels = sorted({c.response for c in pack.criteria})
     transfers = [result.transfers[label] for label in labels]
+    coverage = op.get("spectrum_coverage") or 0.99
     moments = unit_hs_moments(transfers, periods, spectrum=op.get("spectrum") or "issc", period_kind=period_kind,
-                              ship_heading=analysis.ship_headings, speed=analysis.speeds, wave_direction=0.0)
+                              ship_heading=analysis.ship_headings, speed=analysis.speeds, wave_direction=0.0,
+                              energy_tolerance=1.0 - coverage)
     _write_rms_per_unit_hs(out / "rms_per_unit_hs.csv", moments, period_kind)
     limiting = limiting_hs(pack, moments, period_kind=period_kind,
                            steepness_tp_ratio=_tp_ratio(op.get("spectrum") or "issc", period_kind))

@@ -65,6 +65,8 @@ OPERABILITY = {
     "period_kind": F("string", default="tz", choices=("tz", "tp", "t1")),
     "spectrum": F("string", default="issc", help="spectrum used for limiting Hs"),
     "periods_s": F("numbers", help="period grid for limiting Hs in s"),
+    "spectrum_coverage": F("number", default=0.99, exclusive_minimum=0.0, maximum=1.0,
+                           help="fraction of each limiting-Hs spectrum's variance the RAO frequencies must hold"),
     "method": F("string", default="count", choices=("count", "weibull")),
 }
 OUTPUT = {

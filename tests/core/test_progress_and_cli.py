@@ -5,6 +5,8 @@ from __future__ import annotations
 import io
 import warnings
 
+import pytest
+
 from seakeep_core import SeakeepWarning, __version__
 from seakeep_core._progress import ProgressReporter
 from seakeep_core.cli import _report_warnings, main
@@ -69,3 +71,17 @@ def test_version_and_no_command(capsys):
         assert exc.code == 0
     assert __version__ in capsys.readouterr().out
     assert main([]) == 2
+
+
+def test_hydro_info_shows_grids_variables_and_hydrostatics(repo_root, capsys):
+    """On the shipped box barge (150 × 40 × 6 m): KM_T = KB + BM = 3 + B²/(12 T) = 25.22 m and
+    KM_L = 3 + L²/(12 T) = 315.5 m exactly for a box (its README); 4-digit rounding of the print."""
+    assert main(["hydro", "info", str(repo_root / "examples" / "vessels" / "barge" / "barge.nc")]) == 0
+    out = capsys.readouterr().out
+    assert "omega: 60 values, 0.1 to 1.6 rad/s" in out and "heading: 25 values, 0 to 180 deg" in out
+    assert "added_mass (speed, omega, influenced_dof, radiating_dof)" in out
+    assert "displaced volume = 36000 m³" in out
+    km_t = float(out.split("KM_T = ")[1].split()[0])
+    km_l = float(out.split("KM_L = ")[1].split()[0])
+    assert km_t == pytest.approx(3.0 + 40.0**2 / 72.0, abs=5e-3)
+    assert km_l == pytest.approx(3.0 + 150.0**2 / 72.0, abs=5e-2)

@@ -69,8 +69,12 @@ def test_writes_seakeep_netcdf_with_progress(box):
     out, db, calls = box
     assert out.name == "box.nc" and out.is_file()
     assert not list(out.parent.glob(".*.part"))
-    # 3 frequencies x (6 radiation + 5 diffraction) + A(0) and A(inf): 6 radiation problems each
-    assert calls == [(i, 45) for i in range(1, 46)]
+    # 3 frequencies x (6 radiation + 5 diffraction) + A(0) and A(inf): 6 radiation problems each, reported
+    # before the solve and after each batch of whole frequencies
+    assert calls[0] == (0, 45) and calls[-1] == (45, 45) and len(calls) <= 6
+    done = [d for d, _ in calls]
+    assert done == sorted(done) and set(done) <= {0, 11, 22, 33, 39, 45}
+    assert int(db.dataset.attrs["source_compute_jobs"]) >= 1
     ds = db.dataset
     np.testing.assert_allclose(db.omega, [0.05, 0.3, 0.7])
     np.testing.assert_allclose(np.rad2deg(db.heading), [0, 45, 90, 135, 180])
@@ -78,6 +82,26 @@ def test_writes_seakeep_netcdf_with_progress(box):
     for name in ("added_mass_inf", "added_mass_zero", "froude_krylov", "diffraction"):
         assert name in ds
     np.testing.assert_allclose(ds["froude_krylov"] + ds["diffraction"], ds["excitation"], rtol=1e-12)
+
+
+class _Problem:
+    def __init__(self, omega):
+        self.omega = omega
+
+
+@pytest.mark.parametrize("n_jobs", [1, 2, 3])
+def test_batches_hold_whole_frequencies_for_every_process(n_jobs):
+    """About 10 progress reports; a frequency (sharing Capytaine's cached LU factors) is never split and
+    every batch but the last holds a multiple of n_jobs frequencies."""
+    from seakeep_capytaine._compute import _chunks
+
+    problems = [_Problem(w) for w in np.repeat(np.linspace(0.1, 3.0, 53), 31)]
+    batches = _chunks(problems, n_jobs)
+    assert [p for b in batches for p in b] == problems
+    per_batch = [len({p.omega for p in b}) for b in batches]
+    assert all(n % n_jobs == 0 for n in per_batch[:-1]) and 6 <= len(batches) <= 12
+    omegas = [{p.omega for p in b} for b in batches]
+    assert all(a.isdisjoint(b) for i, a in enumerate(omegas) for b in omegas[i + 1:])
 
 
 def test_particulars_and_hydrostatics_are_exact_for_a_box(box):
