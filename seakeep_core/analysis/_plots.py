@@ -9,10 +9,19 @@ from matplotlib.ticker import MaxNLocator
 
 from ..conventions import ms_to_knots
 from ..plotting import save_figure
-from ._run import _report_units as report_units
+from ._run import _report_units
 
 #: responses per row of a small-multiples figure
 PER_ROW = 3
+
+
+def report_units(units: str) -> tuple[float, str]:
+    """Scale and name for figures: rad → deg, m/s² → g (as the summary), N·m → MN·m, N → kN."""
+    if units in ("N·m", "N m", "Nm", "N*m"):
+        return 1e-6, "MN·m"
+    if units == "N":
+        return 1e-3, "kN"
+    return _report_units(units)
 
 
 def wave_directions(sea) -> list[float]:
