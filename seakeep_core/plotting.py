@@ -66,15 +66,18 @@ def plot_rao(rao, path, *, dofs=("heave", "roll", "pitch"), headings_deg=None, s
                                           "wspace": 0.36, "hspace": 0.1})
     period = 2 * np.pi / rao.omega
     for col, dof in enumerate(dofs):
+        all_values = rao.data.sel(dof=dof).values[:, :, speed_index]
+        floor = 0.01 * np.abs(all_values).max()  # phases of responses below 1 % of the peak are noise: not drawn
         for j in _heading_indices(rao, headings_deg):
-            values = rao.data.sel(dof=dof).values[:, j, speed_index]
+            values = all_values[:, j]
             amp, unit = _amplitude(values, dof)
             label = f"β = {np.rad2deg(rao.heading[j]):.0f}°"
             line, = axes[0, col].plot(period, amp, lw=1.2, label=label)
-            axes[1, col].plot(period, np.rad2deg(np.angle(values)), ".", ms=2, color=line.get_color())
+            shown = np.abs(values) >= floor
+            axes[1, col].plot(period[shown], np.rad2deg(np.angle(values[shown])), ".", ms=2, color=line.get_color())
         axes[0, col].set_title(dof, fontsize=10, y=1.0)
         axes[0, col].set_ylabel(f"amplitude [{unit}]")
-        axes[1, col].set_ylabel("phase [deg]")
+        axes[1, col].set_ylabel("phase [deg] (where ≥ 1 % of peak)", fontsize=8)
         axes[1, col].set_xlabel("wave period [s]")
         axes[1, col].set_ylim(-180, 180)
         axes[1, col].set_yticks(np.arange(-180, 181, 90))
