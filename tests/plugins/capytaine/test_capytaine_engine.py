@@ -182,7 +182,7 @@ def test_compute_dispatches_to_the_compute_module(monkeypatch, tmp_path):
     monkeypatch.setattr(compute, "compute_hull_file", lambda *a, **k: calls.append((a, k)) or "db")
     engine = seakeep_core.default_registry().get("hydrodb_engine", "capytaine")
     assert engine.compute("hull.toml", tmp_path / "o.nc", progress=print) == "db"
-    assert calls == [(("hull.toml", tmp_path / "o.nc"), {"progress": print})]
+    assert calls == [(("hull.toml", tmp_path / "o.nc"), {"progress": print, "n_jobs": None})]
 
 
 def test_registered_through_the_entry_point():
