@@ -87,6 +87,7 @@ _EXPORTS: dict[str, str] = {
     "AnalysisFileError": ".errors",
     "ConvergenceError": ".errors",
     "SeakeepWarning": ".errors",
+    "ForwardSpeedWarning": ".errors",
 }
 _SUBMODULES = ("conventions", "criteria", "decision", "errors", "longterm", "parsing", "plugins", "plotting",
                "skpfit", "statistics", "testing", "waves")

@@ -7,6 +7,15 @@ from pathlib import Path
 import numpy as np
 
 ROTATIONS = ("roll", "pitch", "yaw")
+#: resolution of the PNG figures [dots per inch]: sharp in a report at the figures' 6–10 inch widths
+DPI = 110
+
+
+def save_figure(fig, path) -> Path:
+    """Write ``fig`` as PNG at :data:`DPI` with fast zlib compression (same pixels, ~4× faster)."""
+    path = Path(path)
+    fig.savefig(path, dpi=DPI, pil_kwargs={"compress_level": 1})
+    return path
 
 
 def _pyplot():
@@ -78,38 +87,46 @@ def plot_rao(rao, path, *, dofs=("heave", "roll", "pitch"), headings_deg=None, s
     (:func:`resonance_omegas`; at forward speed this moves with heading).
     """
     plt = _pyplot()
-    fig, axes = plt.subplots(2, len(dofs), figsize=(4.2 * len(dofs), 6.4), sharex=True, squeeze=False)
+    # fixed margins (no layout engine: measuring every label costs more than drawing the figure)
+    fig, axes = plt.subplots(2, len(dofs), figsize=(3.3 * len(dofs), 5.6), sharex=True, squeeze=False,
+                             gridspec_kw={"left": 0.25 / len(dofs), "right": 0.985, "top": 0.9, "bottom": 0.21,
+                                          "wspace": 0.36, "hspace": 0.1})
     period = 2 * np.pi / rao.omega
     for col, dof in enumerate(dofs):
+        all_values = rao.data.sel(dof=dof).values[:, :, speed_index]
+        floor = 0.01 * np.abs(all_values).max()  # phases of responses below 1 % of the peak are noise: not drawn
         for j in _heading_indices(rao, headings_deg):
-            values = rao.data.sel(dof=dof).values[:, j, speed_index]
+            values = all_values[:, j]
             amp, unit = _amplitude(values, dof)
             label = f"β = {np.rad2deg(rao.heading[j]):.0f}°"
-            line, = axes[0, col].plot(period, amp, label=label)
-            axes[1, col].plot(period, np.rad2deg(np.angle(values)), ".", ms=3, label=label)
+            line, = axes[0, col].plot(period, amp, lw=1.2, label=label)
+            shown = np.abs(values) >= floor
+            axes[1, col].plot(period[shown], np.rad2deg(np.angle(values[shown])), ".", ms=2, color=line.get_color())
             _mark_peaks(axes[0, col], rao, dof, j, speed_index, values, line.get_color())
         tn = rao.natural_periods.get(dof, np.nan)
         if np.isfinite(tn) and tn < min(30.0, period.max()):
             axes[0, col].axvline(tn, color="0.4", ls=":", lw=1)
             axes[0, col].annotate(f"$T_n$ = {tn:.1f} s", (tn, 1.0), xycoords=("data", "axes fraction"),
                                   xytext=(3, -12), textcoords="offset points", fontsize=8, color="0.3")
-        axes[0, col].set_title(dof)
+        axes[0, col].set_title(dof, fontsize=10, y=1.0)
         axes[0, col].set_ylabel(f"amplitude [{unit}]")
-        axes[1, col].set_ylabel("phase [deg]")
+        axes[1, col].set_ylabel("phase [deg] (where ≥ 1 % of peak)", fontsize=8)
         axes[1, col].set_xlabel("wave period [s]")
         axes[1, col].set_ylim(-180, 180)
+        axes[1, col].set_yticks(np.arange(-180, 181, 90))
         axes[1, col].set_xlim(0, min(30.0, period.max()))
         for ax in axes[:, col]:
             ax.grid(True, alpha=0.3)
+            ax.tick_params(labelsize=8)
     axes[0, 0].plot([], [], "v", color="0.6", mec="k", mew=0.5, ms=5, label="|ωe| = ωn")
-    axes[0, 0].legend(fontsize=8)
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncols=len(labels), fontsize=8, frameon=False,
+               title="wave heading (180° head seas)", title_fontsize=8)
     speed = rao.speed[speed_index]
-    fig.suptitle(title or f"Motion RAOs at U = {speed:.2f} m/s ({speed / 0.514444:.1f} kn)")
-    fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path, dpi=110)
+    fig.suptitle(title or f"Motion RAOs at U = {speed:.2f} m/s ({speed / 0.514444:.1f} kn)", fontsize=10, y=0.975)
+    save_figure(fig, path)
     plt.close(fig)
-    return path
+    return Path(path)
 
 
 def plot_rao_comparison(raos: dict, path, *, dof: str = "roll", heading=None, speed_index: int = 0) -> Path:
@@ -126,7 +143,6 @@ def plot_rao_comparison(raos: dict, path, *, dof: str = "roll", heading=None, sp
     ax.grid(True, alpha=0.3)
     ax.legend()
     fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path)
     plt.close(fig)
-    return path
+    return Path(path)

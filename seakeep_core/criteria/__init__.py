@@ -20,7 +20,14 @@ from ._loader import load_pack
 from ._moments import unit_hs_moments
 from ._operability import operability
 from ._pack import CriteriaPack
-from ._plots import plot_limiting_hs, plot_operability_per_criterion, plot_operability_vs_heading
+from ._plots import (
+    criterion_label,
+    plot_limiting_hs,
+    plot_limiting_hs_headings,
+    plot_operability_per_criterion,
+    plot_operability_polar,
+    plot_operability_vs_heading,
+)
 from ._scatter import ScatterDiagram
 from ._tables import write_table
 from ._weibull import fit_weibull, weibull_cdf
@@ -38,6 +45,7 @@ __all__ = [
            "Rms",
            "ScatterDiagram",
            "Significant",
+           "criterion_label",
            "design_mpe",
            "design_peak_period_range",
            "fit_weibull",
@@ -46,7 +54,9 @@ __all__ = [
            "load_pack",
            "operability",
            "plot_limiting_hs",
+           "plot_limiting_hs_headings",
            "plot_operability_per_criterion",
+           "plot_operability_polar",
            "plot_operability_vs_heading",
            "steepness_limit",
            "unit_hs_moments",
