@@ -98,7 +98,8 @@ def _limiting_hs(analysis, result, out):
                                           spectrum=op.get("spectrum") or "issc", period_kind=period_kind,
                                           ship_headings=analysis.ship_headings, speeds=analysis.speeds,
                                           omegas=analysis.omegas, speed_method=analysis.speed_method,
-                                          steepness_tp_ratio=tp_ratio, refine=analysis.refine)
+                                          steepness_tp_ratio=tp_ratio, refine=analysis.refine,
+                                          energy_tolerance=1.0 - coverage)
     result.criteria["limiting_hs"] = limiting
     write_table(limiting, out / "limiting_hs.csv")
     if analysis.output["netcdf"]:

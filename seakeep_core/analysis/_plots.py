@@ -7,21 +7,21 @@ import math
 import numpy as np
 from matplotlib.ticker import MaxNLocator
 
+from .._columns import report_units
 from ..conventions import ms_to_knots
 from ..plotting import save_figure
-from ._run import _report_units
 
 #: responses per row of a small-multiples figure
 PER_ROW = 3
 
 
-def report_units(units: str) -> tuple[float, str]:
+def figure_units(units: str) -> tuple[float, str]:
     """Scale and name for figures: rad → deg, m/s² → g (as the summary), N·m → MN·m, N → kN."""
     if units in ("N·m", "N m", "Nm", "N*m"):
         return 1e-6, "MN·m"
     if units == "N":
         return 1e-3, "kN"
-    return _report_units(units)
+    return report_units(units)
 
 
 def wave_directions(sea) -> list[float]:
@@ -66,7 +66,7 @@ def plot_statistics_polar(analysis, result, sea_name: str, path):
     for ax, key in zip(axes, keys, strict=True):
         stats = result.statistics[(sea_name, key)]
         response = next(r for r in analysis.responses if r.key == key)
-        scale, unit = report_units(response.units)
+        scale, unit = figure_units(response.units)
         sig = scale * np.asarray(stats.significant, float).reshape(analysis.ship_headings.size, analysis.speeds.size)
         for s, u in enumerate(analysis.speeds):
             ax.plot(psi, np.append(sig[:, s], sig[:1, s]), lw=1.4, label=f"{ms_to_knots(u):.0f} kn")

@@ -63,12 +63,32 @@ def run_analysis(analysis, out_dir=None, *, progress: Progress | None = None,
     command = f"seakeep run {relative_path(analysis.file, out_dir.resolve().parent)}"
     with output_directory(out_dir, overwrite=overwrite, command=command) as tmp:
         steps = _steps(analysis)
-        for n, (label, step) in enumerate(steps):
-            progress(label, n, len(steps))
-            step(analysis, result, tmp)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            for n, (label, step) in enumerate(steps[:-1]):
+                progress(label, n, len(steps))
+                step(analysis, result, tmp)
+        _sort_warnings(caught, result, analysis.file.parent)
+        progress(steps[-1][0], len(steps) - 1, len(steps))
+        steps[-1][1](analysis, result, tmp)  # the summary, with the notes
         progress("done", len(steps), len(steps))
         result.files = sorted(p.name for p in tmp.iterdir())
     return result
+
+
+def _sort_warnings(caught, result, folder: Path) -> None:
+    """The chosen forward-speed approximation goes into summary.md as a note (file paths relative to the
+    analysis file, so that runs stay byte-identical); every other warning is warned again."""
+    for w in caught:
+        if issubclass(w.category, ForwardSpeedWarning):
+            text = str(w.message)
+            for token in text.split():
+                path = token.rstrip(":,;")
+                if Path(path).is_absolute() and Path(path).exists():
+                    text = text.replace(path, relative_path(path, folder))
+            result.notes.append(text)
+        else:
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
 
 
 def _steps(analysis):
@@ -93,18 +113,11 @@ def _motions(analysis, result, out):
     from ..motions import solve_motions
 
     sea = analysis.sea_states.get(analysis.linearise_in) if analysis.linearise_in else None
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        result.motions = solve_motions(analysis.hydrodb, analysis.loading, damping=analysis.damping,
-                                       speeds=analysis.speeds, headings=analysis.headings, omegas=analysis.omegas,
-                                       sea_state=sea, roll_amplitude=analysis.roll_amplitude,
-                                       speed_method=analysis.speed_method, checks=analysis.checks,
-                                       refine=analysis.refine)
-    for w in caught:  # the chosen forward-speed method is reported in summary.md; anything else is warned
-        if issubclass(w.category, ForwardSpeedWarning):
-            result.notes.append(str(w.message))
-        else:
-            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    result.motions = solve_motions(analysis.hydrodb, analysis.loading, damping=analysis.damping,
+                                   speeds=analysis.speeds, headings=analysis.headings, omegas=analysis.omegas,
+                                   sea_state=sea, roll_amplitude=analysis.roll_amplitude,
+                                   speed_method=analysis.speed_method, checks=analysis.checks,
+                                   refine=analysis.refine)
 
 
 def _motion_outputs(analysis, result, out):

@@ -157,6 +157,7 @@ def limiting_hs_consistent(criteria, responses, hydrodb, loading, *, damping, pe
                            wave_direction: float = 0.0, omegas=None, speed_method: str = "stf",
                            steepness: float | None = 0.1, steepness_tp_ratio: float | None = None, g: float = 9.81,
                            tolerance: float = 1e-4, max_iterations: int = 60, refine: bool = False,
+                           energy_tolerance: float = 1e-2,
                            progress: Callable[[int, int], None] | None = None) -> xr.Dataset:
     """Limiting significant wave heights with the RAO stochastically linearised in each limiting sea state.
 
@@ -189,6 +190,9 @@ def limiting_hs_consistent(criteria, responses, hydrodb, loading, *, damping, pe
         Relative tolerance on H − h(H).
     max_iterations : int
         Iterations of the outer (wave height) iteration.
+    energy_tolerance : float
+        Warn when the RAOs' frequency grid holds less than 1 − this fraction of a spectrum's variance (as
+        :func:`unit_hs_moments`).
     progress : callable, optional
         ``progress(done, total)`` after each outer iteration.
 
@@ -229,7 +233,7 @@ def limiting_hs_consistent(criteria, responses, hydrodb, loading, *, damping, pe
                                                  headings=beta[order], omegas=omegas, speed_method=speed_method,
                                                  refine=refine)
     sea, periods = unit_hs_sea_states(periods, spectrum=spectrum, period_kind=period_kind, omega=system.omega,
-                                      wave_direction=float(wave_direction))
+                                      wave_direction=float(wave_direction), energy_tolerance=energy_tolerance)
     if np.any(np.diff(periods) <= 0):
         raise InputError(f"periods must be increasing, got {periods.tolist()}")
     orders = tuple(sorted({0, 2} | {int(n) for c in crits for n in c.required_orders}))

@@ -37,13 +37,20 @@ def example_run(tmp_path_factory):
     return code, out, err.getvalue()
 
 
-def test_example_runs_with_only_the_known_spectral_tail_warning(example_run):
+def test_example_runs_with_only_the_known_warnings(example_run):
+    """The shipped example prints exactly two known warnings, grouped at the end (issue 9 §5 wants none; both
+    are open there): the spectral tail above the database's 3 rad/s (< 0.5 % of the variance), and the roll
+    resonance of the second encounter root at ω ≈ 2.55 rad/s in quartering seas at 10 kn (λ/L ≈ 0.08), which
+    the capped resonance refinement does not reach."""
     code, _, err = example_run
     assert code == 0, err
     lines = err.strip().splitlines()
-    assert lines[0] == "seakeep: 1 warning:", err
-    assert len(lines) == 2 and "outside the transfer's frequency range [0.1, 3] rad/s" in lines[1], err
-    assert float(lines[1].split("- ")[1].split(" %")[0]) < 0.5
+    assert lines[0] == "seakeep: 2 warnings:", err
+    assert len(lines) == 3, err
+    tail = next(line for line in lines[1:] if "outside the transfer's frequency range [0.1, 3] rad/s" in line)
+    assert float(tail.split("- ")[1].split(" %")[0]) < 0.5
+    peak = next(line for line in lines[1:] if "roll resonance" in line)
+    assert "heading 30°" in peak and "fewer than 4" in peak
 
 
 def test_example_writes_every_figure(example_run):

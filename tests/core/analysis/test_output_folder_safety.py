@@ -166,7 +166,7 @@ def test_two_runs_give_byte_identical_folders(tmp_path):
     results = tmp_path / "analysis-results"
     once = _tree(results)
     assert {"summary.md", "statistics.csv", "criteria.csv", "limiting_hs.nc", "motions.nc", "rao_0kn.png",
-            "polar_design.png", "limiting_hs_head_0kn.png", MARKER} <= set(once)
+            "polar_design.png", "limiting_hs_head_seas.png", "limiting_hs_headings.png", MARKER} <= set(once)
     assert _run(tmp_path / "analysis.toml") == 0
     assert _tree(results) == once
     where = str(tmp_path).encode()

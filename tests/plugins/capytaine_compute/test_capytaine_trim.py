@@ -75,11 +75,13 @@ def trimmed(tmp_path_factory):
 
 
 def test_set_is_one_database_over_trim(trimmed):
-    """One hull file gives one database with a trim axis [0, 0.4] m; progress counts all 2 × 7 BEM problems."""
+    """One hull file gives one database with a trim axis [0, 0.4] m; progress counts up to all 2 × 7 BEM problems
+    (reported after each batch of whole frequencies, so the count never decreases within a condition)."""
     db, calls = trimmed
     assert db.dataset["added_mass"].dims[0] == "trim"
     np.testing.assert_array_equal(db.dataset["trim"].values, [0.0, TRIM])
-    assert calls[-1] == (14, 14) and len(calls) == 14
+    assert calls[-1] == (14, 14) and all(total == 14 for _, total in calls)
+    assert [done for done, _ in calls] == sorted(done for done, _ in calls)
     assert db.attr("draft") == T
 
 
