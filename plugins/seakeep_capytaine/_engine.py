@@ -29,13 +29,14 @@ _FORCES = {"excitation": "excitation_force", "froude_krylov": "Froude_Krylov_for
            "diffraction": "diffraction_force"}
 
 
-def _merge_complex(ds: xr.Dataset) -> xr.Dataset:
+def _merge_complex(ds: xr.Dataset, where: str) -> xr.Dataset:
     """Recombine variables split on a ``complex`` dimension (``re``, ``im``) as written to netCDF."""
     if "complex" not in ds.dims:
         return ds
     labels = [str(v) for v in ds["complex"].values] if "complex" in ds.coords else ["re", "im"]
     if sorted(labels) != ["im", "re"]:
-        raise HydroDBError(f"the 'complex' dimension has labels {labels}; expected 're' and 'im'")
+        raise HydroDBError(f"{where}: the 'complex' dimension has labels {str(labels)[:80]}; expected 're' "
+                           f"and 'im'")
     re, im = labels.index("re"), labels.index("im")
     out = {name: (var.isel(complex=re) + 1j * var.isel(complex=im)) if "complex" in var.dims else var
            for name, var in ds.data_vars.items()}
@@ -150,14 +151,17 @@ def _hull(ds: xr.Dataset, c: np.ndarray, rho: float, g: float, ref: np.ndarray, 
         hull["waterplane_area"] = c[2, 2] / (rho * g)
         # C34 = ρg∫(y − y_r)dA, C35 = −ρg∫(x − x_r)dA about the reference point
         hull["center_of_flotation"] = (ref[:2] + origin[:2] + (-c[2, 4] / c[2, 2], c[2, 3] / c[2, 2]))
-    return {k: v for k, v in hull.items() if np.all(np.isfinite(v))}
+    bad = next((k for k, v in hull.items() if not np.all(np.isfinite(v))), None)
+    if bad is not None:
+        raise HydroDBError(f"{where}: {bad} from the dataset is not finite ({hull[bad]!r})")
+    return hull
 
 
 def _normalise(ds: xr.Dataset, body: str | None, where: str) -> tuple[xr.Dataset, str | None]:
     """Merged complex values, an ``omega`` dimension sorted, the chosen body's DOFs as surge…yaw."""
     if not isinstance(ds, xr.Dataset):
         raise HydroDBError(f"{where}: expected an xarray.Dataset, got {type(ds).__name__}")
-    ds = _merge_complex(ds)
+    ds = _merge_complex(ds, where)
     if "omega" not in ds.dims:
         dim = next((d for d in _FREQUENCY_DIMS if d in ds.dims and "omega" in ds.coords), None)
         if dim is None:

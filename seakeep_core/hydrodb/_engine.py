@@ -121,9 +121,12 @@ def open_hydrodb(path: str | os.PathLike, engine: Any = None, *, registry: Regis
         db = eng.open(path, **options)
     except (HydroDBError, PluginError):
         raise
-    except (OSError, ValueError, KeyError, IndexError, TypeError) as exc:
-        raise HydroDBError(f"{path}: engine {eng.name!r} could not read the file: "
-                           f"{type(exc).__name__}: {exc}") from exc
+    except (OSError, ValueError, KeyError, IndexError, TypeError, ArithmeticError, MemoryError) as exc:
+        # an engine bug or a corruption it does not check: name the file, keep the message short
+        detail = (str(exc).strip().splitlines() or [""])[0]
+        detail = detail if len(detail) <= 120 else detail[:120] + "…"
+        raise HydroDBError(f"{path}: engine {eng.name!r} could not read the file (corrupt or unsupported "
+                           f"content; {type(exc).__name__}: {detail})") from exc
     if not isinstance(db, HydroDB):
         raise PluginError(f"hydro DB engine {eng.name!r} returned {type(db).__name__}, expected HydroDB")
     entry = next((e for e in registry.list("hydrodb_engine") if e.obj is type(eng)), None)

@@ -9,6 +9,7 @@ import numpy as np
 import xarray as xr
 
 from ..errors import HydroDBError, SeakeepWarning
+from ._checks import check_attributes, check_coordinates, check_values
 from ._schema import DRAFT_DIM, REQUIRED, SCHEMA_VERSION, VARIABLES, allowed_dims
 
 SYMMETRY_RTOL = 0.05  # real BEM files show a few % at high frequency (AQWA cylinder: 4.4 %)
@@ -80,9 +81,10 @@ class HydroDB:
 
     # -- checks ----------------------------------------------------------------------------------
     def validate(self, *, symmetry_rtol: float = SYMMETRY_RTOL, strict_symmetry: bool = True) -> HydroDB:
-        """Check shapes, finiteness, monotone ω, A/B symmetry and heave stiffness.
+        """Check shapes, finiteness and ranges, monotone axes, A/B symmetry and heave stiffness.
 
-        Returns ``self`` so calls chain. Asymmetry |A_ij − A_ji| of A or B beyond ``symmetry_rtol`` relative
+        Returns ``self`` so calls chain. Every attribute, coordinate and value is checked finite and
+        within the ranges of :mod:`seakeep_core.hydrodb._checks` (``docs/hydrodb.md``). Asymmetry |A_ij − A_ji| of A or B beyond ``symmetry_rtol`` relative
         to √(max_ω |A_ii| · max_ω |A_jj|) (unit-consistent for every DOF pair) is reported, never
         silently fixed: an error when ``strict_symmetry`` (the default, for databases seakeep
         computes), a :class:`SeakeepWarning` otherwise (``open_hydrodb`` on third-party files, whose
@@ -98,36 +100,22 @@ class HydroDB:
         for name in REQUIRED:
             if name not in ds:
                 raise HydroDBError(f"{where}: hydro database has no variable {name!r}")
+        check_coordinates(ds, where)
         for name, var in ds.data_vars.items():
             if name in VARIABLES and tuple(var.dims) not in allowed_dims(name):
                 raise HydroDBError(f"{where}: variable {name!r} has dims {var.dims}, expected "
                                    f"{VARIABLES[name][0]} (optionally preceded by {DRAFT_DIM!r})")
-            values = var.values
-            if np.issubdtype(values.dtype, np.number) and not np.all(np.isfinite(values)):
-                bad = np.argwhere(~np.isfinite(values))[0]
-                index = {d: ds[d].values[i].item() for d, i in zip(var.dims, bad, strict=True)
-                         if d in ds.coords}
-                raise HydroDBError(f"{where}: variable {name!r} has a non-finite value at {index}")
-        for attr in ("rho", "g", "water_depth"):
-            if attr not in ds.attrs or not float(ds.attrs[attr]) > 0:
-                raise HydroDBError(f"{where}: attribute {attr!r} must be > 0, got {ds.attrs.get(attr)!r}")
-        omega = ds["omega"].values
-        if omega.size < 1 or np.any(omega < 0) or np.any(np.diff(omega) <= 0):
-            raise HydroDBError(f"{where}: omega must be >= 0 and strictly increasing, got {omega.tolist()}")
-        if np.any(np.diff(ds["speed"].values) <= 0):
-            raise HydroDBError(f"{where}: speed must be strictly increasing, got {ds['speed'].values}")
+            if name in VARIABLES or np.issubdtype(var.dtype, np.number):
+                check_values(where, str(name), var)
+        check_attributes(ds, where)
         if DRAFT_DIM in ds.dims:
-            drafts = ds[DRAFT_DIM].values
-            if np.any(drafts <= 0) or np.any(np.diff(drafts) <= 0):
-                raise HydroDBError(f"{where}: draft must be > 0 m and strictly increasing, got "
-                                   f"{drafts.tolist()}")
+            drafts = ds[DRAFT_DIM].values if DRAFT_DIM in ds.coords else np.array([np.nan])
+            if not (np.all(drafts > 0) and np.all(np.isfinite(drafts)) and np.all(np.diff(drafts) > 0)):
+                raise HydroDBError(f"{where}: draft must be finite, > 0 m and strictly increasing, got "
+                                   f"{drafts.tolist()[:20]}")
             if DRAFT_DIM in ds.attrs:
                 raise HydroDBError(f"{where}: both a draft dimension and a scalar draft attribute "
                                    f"({ds.attrs[DRAFT_DIM]!r}); keep only the dimension")
-        heading = ds["heading"].values
-        if np.any(np.diff(heading) <= 0) or np.any(heading < 0) or np.any(heading >= 2 * np.pi + 1e-9):
-            raise HydroDBError(f"{where}: heading must be strictly increasing within [0, 2π) rad, got "
-                               f"{np.rad2deg(heading).round(3).tolist()} deg")
         # Symmetry A_ij = A_ji holds at zero speed only; with forward speed the Timman–Newman
         # relations A_ij(U) = A_ji(−U) apply instead, so speed > 0 is not checked.
         for name in ("added_mass", "radiation_damping"):

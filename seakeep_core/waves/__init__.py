@@ -1,8 +1,9 @@
 """Waves: spectrum and spreading contracts, sea states, and readers of wave-spectrum files."""
 
-from ._read_ascii import read_octopus, read_ww3_ascii
+from ._read_ascii import read_ww3_ascii
 from ._read_ndbc import read_ndbc
 from ._read_netcdf import read_era5, read_ww3
+from ._read_octopus import read_octopus
 from ._read_swan import read_swan
 from ._readers import READERS, guess_format, read_spectra
 from ._seastate import SeaState

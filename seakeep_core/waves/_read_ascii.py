@@ -1,15 +1,10 @@
-"""WAVEWATCH III ASCII point spectra (``ww3_outp`` type 1) and Octopus ``.oct`` files.
+"""WAVEWATCH III ASCII point spectra (``ww3_outp`` type 1); Octopus ``.oct`` files are in ``_read_octopus``.
 
 WW3 ASCII: header ``'WAVEWATCH III SPECTRA' nf nd np 'title'``, nf frequencies [Hz], nd directions
 [rad] (nautical *going-to*, ww3_outp writes mod(2.5π − θ_cartesian, 2π)), then per time a line
 ``yyyymmdd hhmmss`` and per point a line ``'name' lat lon depth U10 U10dir cur curdir`` followed by
 nf·nd densities [m²/Hz/rad], frequency fastest. The directions are printed with 3 significant digits;
 when they lie within 0.5° of a uniform grid they are snapped onto it.
-
-Octopus: the text format wavespectra reads and writes: a header (description, nfreqs, ndir, nrecs,
-Latitude, Longitude, Depth), then per record a ``CCYYMM,DDHHmm,...`` summary (with ``HSig``), a
-``freq,...`` row and one row per direction (coming-from, deg) of variance *per bin* [m²], then the
-``fSpec`` and ``den`` rows. Densities are the bin values / (Δf Δdir) with bin-centred Δf.
 """
 
 from __future__ import annotations
@@ -18,7 +13,7 @@ import re
 
 import numpy as np
 
-from ._textfile import TextFile, bin_widths
+from ._textfile import TextFile
 from ._wavespectra import make_dataset
 
 _WW3_HEADER = re.compile(r"^'WAVEWATCH III SPECTRA'\s+(\d+)\s+(\d+)\s+(\d+)")
@@ -80,69 +75,3 @@ def read_ww3_ascii(path):
               "depth": (("time", "site"), rows[:, :, 2]), "wspd": (("time", "site"), rows[:, :, 3])}
     return make_dataset(efth, freq, dir_to + 180.0, ("time", "site"), coords,
                         {"source_file": str(f.path), "source_format": "ww3_ascii"})
-
-
-def _csv_numbers(f: TextFile, line: str, what: str, count: int | None = None) -> list[float]:
-    """Comma-separated numbers after the row label (the first ``count`` of them, if given)."""
-    tokens = [v for v in line.split(",")[1:] if v.strip()]
-    try:
-        return [float(v) for v in tokens[:count]]
-    except ValueError:
-        raise f.error(f"expected comma-separated numbers ({what}), got {line.strip()[:60]!r}") from None
-
-
-def read_octopus(path):
-    """Read an Octopus ``.oct`` file into a wavespectra-style dataset (time, freq, dir).
-
-    The per-record ``HSig`` [m] is kept as the ``hsig`` coordinate (the file's own stated Hs).
-    """
-    f = TextFile(path)
-    f.next("the description line")
-    header = {}
-    for key in ("nfreqs", "ndir", "nrecs", "latitude", "longitude", "depth"):
-        line = f.next(f"the {key} line")
-        name, _, value = line.partition(",")
-        if name.strip().lower() != key:
-            raise f.error(f"expected '{key},<value>', got {line.strip()[:40]!r}")
-        header[key] = f.first_float(value, key)
-    nf, nd, nrec = int(header["nfreqs"]), int(header["ndir"]), int(header["nrecs"])
-    times, hsig, energies, freq, dirs = [], [], [], None, None
-    for _ in range(nrec):
-        line = f.next("a CCYYMM record header")
-        while not line.startswith("CCYYMM"):
-            if line.strip():
-                raise f.error(f"expected the 'CCYYMM,...' record header, got {line.strip()[:40]!r}")
-            line = f.next("a CCYYMM record header")
-        names = [n.strip() for n in line.split(",")]
-        values = [v.strip().lstrip("'") for v in f.next("a record summary").split(",")]
-        try:
-            stamp = values[0] + values[1]
-            times.append(np.datetime64(f"{stamp[:4]}-{stamp[4:6]}-{stamp[6:8]}T{stamp[8:10]}:{stamp[10:12]}"))
-            hsig.append(float(values[names.index("HSig")]))
-        except (ValueError, IndexError):
-            raise f.error("malformed record summary (date or HSig)") from None
-        line = f.next("the freq row")
-        if not line.startswith("freq"):
-            raise f.error(f"expected the 'freq,...' row, got {line.strip()[:40]!r}")
-        rec_freq = np.array(_csv_numbers(f, line, "frequencies", nf))
-        if rec_freq.size != nf:
-            raise f.error(f"expected {nf} frequencies, got {rec_freq.size}")
-        table = np.array([_csv_numbers(f, "x," + f.next("a direction row"), "direction row")
-                          for _ in range(nd)])
-        if table.shape[1] < nf + 1:
-            raise f.error(f"direction rows must have a direction and {nf} values, got {table.shape[1]} "
-                          f"columns")
-        freq = rec_freq if freq is None else freq
-        dirs = table[:, 0] if dirs is None else dirs
-        energies.append(table[:, 1:nf + 1].T)  # (freq, dir), m² per bin
-        for row in ("fSpec", "den"):
-            if not f.next(f"the {row} row").startswith(row):
-                raise f.error(f"expected the '{row},...' row")
-    df = bin_widths(freq)
-    dd = 360.0 / nd
-    efth = np.array(energies) / (df[:, None] * dd)
-    coords = {"time": (("time",), np.array(times)), "hsig": (("time",), np.array(hsig))}
-    return make_dataset(efth, freq, dirs, ("time",), coords,
-                        {"source_file": str(f.path), "source_format": "octopus",
-                         "latitude": header["latitude"],
-                         "longitude": header["longitude"], "depth": header["depth"]})

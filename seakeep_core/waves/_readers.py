@@ -5,9 +5,10 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import InputError
-from ._read_ascii import read_octopus, read_ww3_ascii
+from ._read_ascii import read_ww3_ascii
 from ._read_ndbc import read_ndbc
 from ._read_netcdf import read_era5, read_ww3
+from ._read_octopus import read_octopus
 from ._read_swan import read_swan
 
 #: format name → reader
