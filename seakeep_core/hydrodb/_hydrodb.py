@@ -84,11 +84,12 @@ class HydroDB:
         """Check shapes, finiteness and ranges, monotone axes, A/B symmetry and heave stiffness.
 
         Returns ``self`` so calls chain. Every attribute, coordinate and value is checked finite and
-        within the ranges of :mod:`seakeep_core.hydrodb._checks` (``docs/hydrodb.md``). Asymmetry |A_ij − A_ji| of A or B beyond ``symmetry_rtol`` relative
-        to √(max_ω |A_ii| · max_ω |A_jj|) (unit-consistent for every DOF pair) is reported, never
-        silently fixed: an error when ``strict_symmetry`` (the default, for databases seakeep
-        computes), a :class:`SeakeepWarning` otherwise (``open_hydrodb`` on third-party files, whose
-        real BEM output often shows a few tens of per cent at irregular frequencies).
+        within the ranges of :mod:`seakeep_core.hydrodb._checks` (``docs/hydrodb.md``). Asymmetry
+        |A_ij − A_ji| of A or B beyond ``symmetry_rtol`` relative to √(max_ω |A_ii| · max_ω |A_jj|)
+        (unit-consistent for every DOF pair) is reported, never silently fixed: an error when
+        ``strict_symmetry`` (the default, for databases seakeep computes), a :class:`SeakeepWarning`
+        otherwise (``open_hydrodb`` on third-party files, whose real BEM output often shows a few tens
+        of per cent at irregular frequencies).
 
         Raises
         ------
@@ -111,7 +112,7 @@ class HydroDB:
         if DRAFT_DIM in ds.dims:
             drafts = ds[DRAFT_DIM].values if DRAFT_DIM in ds.coords else np.array([np.nan])
             if not (np.all(drafts > 0) and np.all(np.isfinite(drafts)) and np.all(np.diff(drafts) > 0)):
-                raise HydroDBError(f"{where}: draft must be finite, > 0 m and strictly increasing, got "
+                raise HydroDBError(f"{where}: draft must be > 0 m and strictly increasing (and finite), got "
                                    f"{drafts.tolist()[:20]}")
             if DRAFT_DIM in ds.attrs:
                 raise HydroDBError(f"{where}: both a draft dimension and a scalar draft attribute "

@@ -46,7 +46,8 @@ def _count(f: TextFile, value: float, key: str) -> int:
 
 
 def _header(f: TextFile) -> dict:
-    f.next("the description line")
+    while not f.next("the description line").strip():
+        pass
     header = {}
     for key in _HEADER:
         line = f.next(f"the {key} line")
@@ -104,8 +105,8 @@ def _record(f: TextFile, nf: int, nd: int) -> tuple[np.datetime64, float, np.nda
 
 
 def _site(f: TextFile) -> dict:
-    start = f.pos + 1
     header = _header(f)
+    start = f.pos - len(_HEADER)  # the description line
     records = [_record(f, header["nfreqs"], header["ndir"]) for _ in range(header["nrecs"])]
     times, hsig, freqs, dirs, energies = (list(x) for x in zip(*records, strict=True))
     for k in range(1, len(records)):
