@@ -58,22 +58,30 @@ class HydroDB:
     @property
     def rho(self) -> float:
         """Water density [kg/m³]."""
-        return float(self.dataset.attrs["rho"])
+        return self._scalar("rho")
 
     @property
     def g(self) -> float:
         """Acceleration of gravity [m/s²]."""
-        return float(self.dataset.attrs["g"])
+        return self._scalar("g")
 
     @property
     def water_depth(self) -> float:
         """Water depth [m] (inf for deep water)."""
-        return float(self.dataset.attrs["water_depth"])
+        return self._scalar("water_depth")
 
     @property
     def reference_point(self) -> np.ndarray:
         """Reference point (x, y, z) [m] in ship axes."""
         return np.asarray(self.dataset.attrs["reference_point"], dtype=float)
+
+    def _scalar(self, name: str) -> float:
+        value = self.dataset.attrs.get(name)
+        try:
+            return float(np.asarray(value).reshape(()))
+        except (TypeError, ValueError):
+            where = self.dataset.attrs.get("source_file", "<in memory>")
+            raise HydroDBError(f"{where}: attribute {name!r} must be a number, got {str(value)[:40]!r}") from None
 
     def attr(self, name: str, default=None):
         """A dataset attribute (hull particular) or ``default``."""

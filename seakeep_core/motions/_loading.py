@@ -7,7 +7,7 @@ import warnings
 import attrs
 import numpy as np
 
-from ..errors import InputError, SeakeepWarning
+from ..errors import HydroDBError, InputError, SeakeepWarning
 
 _FS_TOL = 0.02
 
@@ -36,6 +36,33 @@ def _optional_float(name, *, positive=False, allow_negative=True):
             raise InputError(f"{name} must be {'> 0' if positive else 'finite'}, got {value!r}")
         return x
     return convert
+
+
+def _where(hydrodb) -> str:
+    return str(hydrodb.dataset.attrs.get("source_file", "<in-memory hydro database>"))
+
+
+def _database_constants(hydrodb) -> tuple[float, float]:
+    """ρ [kg/m³] and g [m/s²] of the database, refused unless finite and > 0."""
+    rho, g = hydrodb.rho, hydrodb.g
+    if not (np.isfinite(rho) and rho > 0 and np.isfinite(g) and g > 0):
+        raise HydroDBError(f"{_where(hydrodb)}: rho = {rho!r} kg/m³ and g = {g!r} m/s² must be finite and > 0")
+    return rho, g
+
+
+def _database_volume(hydrodb, default):
+    """The database's ``displacement_volume`` [m³] (``default`` if absent), refused unless finite and > 0."""
+    value = hydrodb.attr("displacement_volume")
+    if value is None:
+        return default
+    try:
+        volume = float(value)
+    except (TypeError, ValueError):
+        volume = float("nan")
+    if not (np.isfinite(volume) and volume > 0):
+        raise HydroDBError(f"{_where(hydrodb)}: attribute 'displacement_volume' = {str(value)[:40]} m³ must be "
+                           f"finite and > 0")
+    return volume
 
 
 def skew(v) -> np.ndarray:
@@ -157,20 +184,23 @@ class LoadingCondition:
 
     def _gm_from_database(self, hydrodb, index: int, axis: str) -> float:
         ds = hydrodb.dataset
-        rho, g = hydrodb.rho, hydrodb.g
+        rho, g = _database_constants(hydrodb)
         volume = self.ship_mass(rho) / rho
         c = float(ds["hydrostatic_stiffness"].values[index, index])
         mode = ds.attrs.get("hydrostatics_gravity")
         z_ref = hydrodb.reference_point[2]
         if mode == "excluded":
             # C = ρg(I_wp + ∇_db (z_B − z_ref)) is the buoyancy part about the reference point.
-            db_volume = float(ds.attrs.get("displacement_volume", volume))
+            db_volume = _database_volume(hydrodb, volume)
             km = z_ref + c / (rho * g * db_volume)
             return km - self.cog[2]
         if mode == "included":
             # C = ρg∇ GM0 with the gravity term of the COG used by the solver.
-            db_volume = float(ds.attrs.get("displacement_volume", volume))
-            cog0 = np.asarray(ds.attrs["hydrostatics_cog"], dtype=float)
+            db_volume = _database_volume(hydrodb, volume)
+            cog0 = np.asarray(ds.attrs.get("hydrostatics_cog", np.nan), dtype=float).ravel()
+            if cog0.size != 3 or not np.all(np.isfinite(cog0)):
+                raise HydroDBError(f"{_where(hydrodb)}: attribute 'hydrostatics_cog' must be 3 finite "
+                                   f"numbers [m], got {str(ds.attrs.get('hydrostatics_cog'))[:60]}")
             return c / (rho * g * db_volume) + cog0[2] - self.cog[2]
         raise InputError(f"{self.name}: {axis} is not given and the hydro database "
                          f"({ds.attrs.get('source_file', 'in memory')}) does not say whether its hydrostatic "
@@ -183,15 +213,18 @@ class LoadingCondition:
         C44 = ρg∇·GMT and C55 = ρg∇·GML with the effective metacentric heights, and the yaw
         couplings from the COG (C46 = −ρg∇(x_B − x_G) is taken as 0 for a ship in equilibrium).
         """
-        rho, g = hydrodb.rho, hydrodb.g
+        rho, g = _database_constants(hydrodb)
         volume = self.ship_mass(rho) / rho
-        db_volume = hydrodb.attr("displacement_volume")
-        if db_volume is not None and abs(volume / float(db_volume) - 1) > _FS_TOL:
+        db_volume = _database_volume(hydrodb, None)
+        if db_volume is not None and abs(volume / db_volume - 1) > _FS_TOL:
             warnings.warn(f"{self.name}: mass corresponds to ∇ = {volume:.6g} m³ but the hydro database was "
-                          f"computed for ∇ = {float(db_volume):.6g} m³ (difference > {_FS_TOL:.0%})",
+                          f"computed for ∇ = {db_volume:.6g} m³ (difference > {_FS_TOL:.0%})",
                           SeakeepWarning, stacklevel=3)
         gmt, gml = self.metacentric_heights(hydrodb)
         c = np.array(hydrodb.dataset["hydrostatic_stiffness"].values, dtype=float)
+        if c.shape != (6, 6) or not np.all(np.isfinite(c)):
+            raise HydroDBError(f"{_where(hydrodb)}: hydrostatic_stiffness must be a finite 6×6 matrix, got "
+                               f"shape {c.shape}")
         out = np.zeros((6, 6))
         out[2, 2] = c[2, 2]
         out[2, 3] = out[3, 2] = 0.5 * (c[2, 3] + c[3, 2])

@@ -94,10 +94,19 @@ class MotionSystem:
         z.real = self.stiffness - we**2 * (self.mass + self.added_mass)
         z.imag = we * (self.radiation_damping + additional_damping)
         try:
-            return np.linalg.solve(z, self.excitation[..., None])[..., 0]
+            with np.errstate(all="ignore"):
+                xi = np.linalg.solve(z, self.excitation[..., None])[..., 0]
         except np.linalg.LinAlgError:
             raise InputError("the equations of motion are singular for some frequency; check the mass, "
                              "stiffness and damping") from None
+        bad = ~np.isfinite(xi)
+        if np.any(bad):
+            k, h, s = np.argwhere(bad)[0][:3]
+            raise InputError(f"the equations of motion give non-finite motions at omega = {self.omega[k]:.4g} "
+                             f"rad/s, heading = {np.rad2deg(self.heading[h]):.4g} deg, speed = "
+                             f"{self.speed[s]:.4g} m/s; check the mass, stiffness and damping for "
+                             f"non-finite or overflowing values")
+        return xi
 
     def to_rao(self, xi: np.ndarray, *, damping=None, info=None) -> MotionRAO:
         """Wrap solver output as a :class:`MotionRAO`."""
@@ -166,6 +175,7 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
         raise InputError(f"hydrodb must be a HydroDB (see seakeep_core.open_hydrodb), got {type(hydrodb).__name__}")
     if not isinstance(loading, LoadingCondition):
         raise InputError(f"loading must be a LoadingCondition, got {type(loading).__name__}")
+    hydrodb.validate(symmetry_rtol=np.inf, strict_symmetry=False)  # finite, in range (symmetry: at open)
     models = _as_models(damping)
     db = hydrodb
     if loading.draft is not None:
