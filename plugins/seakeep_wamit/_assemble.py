@@ -50,15 +50,19 @@ class Radiation:
     added_mass_inf: np.ndarray | None
 
 
+#: Largest number of bodies accepted (a corrupt mode index must not size the arrays).
+MAX_BODIES = 1000
+
+
 def n_bodies(table: Table, columns: tuple[int, ...]) -> int:
-    """Number of bodies implied by the largest mode index (I = 6(b−1) + k)."""
-    largest = max(int(table.integers(c, "mode index").max()) for c in columns)
+    """Number of bodies implied by the largest mode index (I = 6(b−1) + k, at most ``6 MAX_BODIES``)."""
+    largest = max(int(table.integers(c, "mode index", maximum=6 * MAX_BODIES).max()) for c in columns)
     return (largest + 5) // 6
 
 
 def _modes(table: Table, columns: tuple[int, ...], body: int) -> tuple[Table, list[np.ndarray]]:
     """Rows whose mode indices all belong to ``body`` (1-based) and their 0-based DOF indices."""
-    idx = [table.integers(c, "mode index") for c in columns]
+    idx = [table.integers(c, "mode index", maximum=6 * MAX_BODIES) for c in columns]
     low = 6 * (body - 1)
     keep = np.logical_and.reduce([(i > low) & (i <= low + 6) for i in idx])
     return table.select(keep), [i[keep] - low - 1 for i in idx]

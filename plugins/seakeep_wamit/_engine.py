@@ -233,7 +233,7 @@ class WamitEngine(HydroDBEngine):
     @staticmethod
     def _body(body, nb: int, meta: Metadata, path: Path) -> int:
         names = [f"{k + 1}" + (f" ({meta.bodies[k].name})" if k < len(meta.bodies) and meta.bodies[k].name
-                               else "") for k in range(nb)]
+                               else "") for k in range(min(nb, 8))] + (["…"] if nb > 8 else [])
         if body is None:
             if nb > 1:
                 raise HydroDBError(f"{path}: the WAMIT run has {nb} bodies: {', '.join(names)}; choose one "

@@ -53,13 +53,13 @@ class Table:
         """``'<file>, line <n>'`` for row index ``row``."""
         return f"{self.path}, line {int(self.lines[row])}"
 
-    def integers(self, column: int, name: str, minimum: int = 1) -> np.ndarray:
-        """Column ``column`` as integers ≥ ``minimum``, or an error naming the first bad line."""
+    def integers(self, column: int, name: str, minimum: int = 1, maximum: int = 10**6) -> np.ndarray:
+        """Column ``column`` as integers in ``minimum``–``maximum``, or an error naming the first bad line."""
         v = self.values[:, column]
-        bad = np.flatnonzero((v != np.round(v)) | (v < minimum))
+        bad = np.flatnonzero((v != np.round(v)) | (v < minimum) | (v > maximum))
         if bad.size:
-            raise HydroDBError(f"{self.where(bad[0])}: {name} must be an integer >= {minimum}, got "
-                               f"{v[bad[0]]:g}")
+            raise HydroDBError(f"{self.where(bad[0])}: {name} must be an integer >= {minimum} and <= {maximum}, "
+                               f"got {v[bad[0]]:.6g}")
         return v.astype(int)
 
     def select(self, mask: np.ndarray) -> Table:
