@@ -58,8 +58,8 @@ class Table:
         v = self.values[:, column]
         bad = np.flatnonzero((v != np.round(v)) | (v < minimum) | (v > maximum))
         if bad.size:
-            raise HydroDBError(f"{self.where(bad[0])}: {name} must be an integer >= {minimum} and <= {maximum}, "
-                               f"got {v[bad[0]]:.6g}")
+            raise HydroDBError(f"{self.where(bad[0])}: {name} must be an integer >= {minimum}, got "
+                               f"{v[bad[0]]:.6g} (at most {maximum} accepted)")
         return v.astype(int)
 
     def select(self, mask: np.ndarray) -> Table:

@@ -6,7 +6,8 @@ lines deleted/duplicated/swapped, labels renamed; netCDF datasets mutated and wr
 Each mutant is opened (``validate=False``), validated, and — when it opens — run through a small
 ``solve_motions``. The oracle, with no tolerance: only :class:`SeakeepError` subclasses escape
 (``validate()`` only :class:`HydroDBError`), every message is at most a few lines and names the file,
-and a database that passes gives finite RAOs.
+and a database that passes gives finite RAOs. A mutant that only ``open_hydrodb``'s catch-all wrapper
+catches counts as a failure too: the engine must name the field it could not read.
 
 ``SEAKEEP_FUZZ_MUTANTS`` (default 150 per engine) and ``SEAKEEP_FUZZ_SEED`` (default 0) choose how
 many mutants and which; the CI default keeps the whole file to a few tens of seconds.
@@ -122,6 +123,8 @@ def _check_message(exc: BaseException, folder: Path) -> str | None:
         return f"message of {len(text)} characters / {text.count(chr(10)) + 1} lines"
     if str(folder) not in text:
         return "message does not name the file"
+    if "could not read the file (corrupt" in text:
+        return "only open_hydrodb's catch-all caught it (the engine does not check this field)"
     return None
 
 
