@@ -7,6 +7,7 @@ fields must be integers, so that a corrupt file fails here naming the record and
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import attrs
@@ -96,7 +97,8 @@ def _ints(path: Path, rec: SifRecord, positions, names, minimum: int = 1) -> lis
     out = []
     for pos, name in zip(positions, names, strict=True):
         value = rec.values[pos]
-        if value != int(value) or value < minimum:
+        value = float(value)
+        if not math.isfinite(value) or value != int(value) or value < minimum:
             raise HydroDBError(f"{_where(path, rec)}: field {pos + 1} ({name}) must be an integer ≥ {minimum}, "
                                f"got {value:g}")
         out.append(int(value))

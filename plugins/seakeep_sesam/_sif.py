@@ -9,6 +9,7 @@ continuation lines.
 
 from __future__ import annotations
 
+import math
 import re
 from pathlib import Path
 
@@ -52,11 +53,15 @@ class SifRecord:
 def _number(field: str, path: Path, lineno: int, column: int) -> float:
     text = field.strip(" \0")
     try:
-        value = float(_FORTRAN_EXPONENT.sub(r"E\1", text))
+        value = float(text)  # fast path: plain E16.8
+    except ValueError:
+        value = None
+    try:
+        value = float(_FORTRAN_EXPONENT.sub(r"E\1", text)) if value is None else value
     except ValueError:
         raise HydroDBError(f"{path}, line {lineno}, columns {column}–{column + FIELD_WIDTH - 1}: cannot "
                            f"read {text!r} as a number (expected E16.8 fields)") from None
-    if not np.isfinite(value):
+    if not math.isfinite(value):
         raise HydroDBError(f"{path}, line {lineno}, columns {column}–{column + FIELD_WIDTH - 1}: "
                            f"non-finite value {text!r}")
     return value
