@@ -382,7 +382,8 @@ class CapytaineEngine(HydroDBEngine):
             with xr.open_dataset(path) as raw:
                 ds = raw.load()
         except Exception as exc:  # any failure of the netCDF backends means an unreadable file
-            raise HydroDBError(f"{path}: not a readable netCDF file ({type(exc).__name__}: {exc})") from None
+            text = (str(exc).strip().splitlines() or [""])[0][:100]
+            raise HydroDBError(f"{path}: not a readable netCDF file ({type(exc).__name__}: {text})") from None
         return from_capytaine_dataset(ds, body=body, reference_point=reference_point, origin=origin,
                                       drop_nan_frequencies=drop_nan_frequencies, validate=False,
                                       where=str(path))

@@ -66,9 +66,24 @@ class NetCDFEngine(seakeep_core.HydroDBEngine):
             raise seakeep_core.HydroDBError(f"{path}: is netCDF-4/HDF5; reading it needs h5py "
                                             f"(pip install h5py), or rewrite it with HydroDB.to_netcdf")
         engine = "scipy" if kind == "netcdf3" else "h5netcdf"
-        with xr.open_dataset(path, engine=engine, decode_times=False) as raw:
+        try:
+            raw = xr.open_dataset(path, engine=engine, decode_times=False)
+        except Exception as exc:  # any failure of the netCDF backend means an unreadable file
+            raise seakeep_core.HydroDBError(f"{path}: not a readable netCDF file ({_short(exc)})") from None
+        with raw:
             _check(raw, path)
-            return seakeep_core.HydroDB.from_netcdf_dataset(raw)
+            raw.attrs["source_file"] = str(path)  # open_hydrodb stamps it too; here for the messages below
+            try:
+                return seakeep_core.HydroDB.from_netcdf_dataset(raw)
+            except (ValueError, TypeError, KeyError, OSError) as exc:
+                raise seakeep_core.HydroDBError(f"{path}: the seakeep netCDF variables cannot be decoded "
+                                                f"({_short(exc)}); is the file corrupt?") from None
+
+
+def _short(exc: BaseException) -> str:
+    """``Type: first line of the message``, at most ~100 characters."""
+    text = (str(exc).strip().splitlines() or [""])[0]
+    return f"{type(exc).__name__}: {text if len(text) <= 100 else text[:100] + '…'}"
 
 
 def _check(raw: xr.Dataset, path: Path) -> None:

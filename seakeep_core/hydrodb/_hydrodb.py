@@ -184,7 +184,12 @@ class HydroDB:
             base = str(name)[:-3]
             if f"{base}_im" in ds:
                 attrs = {k: v for k, v in ds[name].attrs.items() if k != "complex_part"}
-                ds[base] = (ds[name] + 1j * ds[f"{base}_im"]).assign_attrs(attrs)
+                re, im = ds[name], ds[f"{base}_im"]
+                if re.dims != im.dims or not all(np.issubdtype(v.dtype, np.number) for v in (re, im)):
+                    where = ds.attrs.get("source_file", "<netCDF dataset>")
+                    raise HydroDBError(f"{where}: {name!r} and {base}_im must be numeric with the same dims, "
+                                       f"got {re.dtype}{re.dims} and {im.dtype}{im.dims}")
+                ds[base] = (re + 1j * im).assign_attrs(attrs)
                 ds = ds.drop_vars([name, f"{base}_im"])
         ds["influenced_dof"] = ds["influenced_dof"].astype(str)
         ds["radiating_dof"] = ds["radiating_dof"].astype(str)
