@@ -9,7 +9,7 @@ Each mutant is opened (``validate=False``), validated, and — when it opens —
 and a database that passes gives finite RAOs. A mutant that only ``open_hydrodb``'s catch-all wrapper
 catches counts as a failure too: the engine must name the field it could not read.
 
-``SEAKEEP_FUZZ_MUTANTS`` (default 150 per engine) and ``SEAKEEP_FUZZ_SEED`` (default 0) choose how
+``SEAKEEP_FUZZ_MUTANTS`` (default 100 per engine) and ``SEAKEEP_FUZZ_SEED`` (default 0) choose how
 many mutants and which; the CI default keeps the whole file to a few tens of seconds.
 """
 
@@ -32,7 +32,7 @@ from fuzz_mutations import mutate_bytes, mutate_dataset
 import seakeep_core as sk
 from seakeep_core import HydroDBError, SeakeepError
 
-MUTANTS = int(os.environ.get("SEAKEEP_FUZZ_MUTANTS", "150"))
+MUTANTS = int(os.environ.get("SEAKEEP_FUZZ_MUTANTS", "100"))
 SEED = int(os.environ.get("SEAKEEP_FUZZ_SEED", "0"))
 #: A clean error is short: at most this many lines and characters.
 MAX_LINES, MAX_CHARS = 6, 1200

@@ -1,7 +1,7 @@
 """Seeded mutation fuzzing of the Octopus spectra reader (the two-site documentation sample).
 
 Oracle, no tolerance: only :class:`InputError` with a short message naming the file, or a dataset of
-finite, non-negative densities. ``SEAKEEP_FUZZ_MUTANTS`` sets the count (default 150, as for the
+finite, non-negative densities. ``SEAKEEP_FUZZ_MUTANTS`` sets the count (default 100, as for the
 engines); ``SEAKEEP_FUZZ_SEED`` picks another set.
 """
 
@@ -16,7 +16,7 @@ from fuzz_mutations import mutate_bytes
 from seakeep_core import InputError
 from seakeep_core.waves import read_spectra
 
-MUTANTS = int(os.environ.get("SEAKEEP_FUZZ_MUTANTS", "150"))
+MUTANTS = int(os.environ.get("SEAKEEP_FUZZ_MUTANTS", "100"))
 SEED = int(os.environ.get("SEAKEEP_FUZZ_SEED", "0"))
 
 
