@@ -27,10 +27,21 @@ DOFS = seakeep_core.conventions.DOFS
 _FREQUENCY_DIMS = ("period", "freq", "wavenumber", "wavelength")
 _FORCES = {"excitation": "excitation_force", "froude_krylov": "Froude_Krylov_force",
            "diffraction": "diffraction_force"}
+#: Variables and coordinates read as numbers.
+_NUMERIC = ("added_mass", "radiation_damping", "hydrostatic_stiffness", "inertia_matrix", *_FORCES.values(),
+            "omega", "wave_direction", "forward_speed", "encounter_omega", "encounter_wave_direction", "rho",
+            "g", "water_depth", "rotation_center", "center_of_mass", "center_of_buoyancy", "disp_mass",
+            "draught")
 
 
 def _merge_complex(ds: xr.Dataset, where: str) -> xr.Dataset:
-    """Recombine variables split on a ``complex`` dimension (``re``, ``im``) as written to netCDF."""
+    """Recombine variables split on a ``complex`` dimension (``re``, ``im``) as written to netCDF.
+
+    The variables seakeep reads must be numeric (checked here, before any arithmetic on them).
+    """
+    for name in _NUMERIC:
+        if name in ds.variables and not np.issubdtype(ds[name].dtype, np.number):
+            raise HydroDBError(f"{where}: {name!r} must be numeric, got dtype {ds[name].dtype}")
     if "complex" not in ds.dims:
         return ds
     labels = [str(v) for v in ds["complex"].values] if "complex" in ds.coords else ["re", "im"]

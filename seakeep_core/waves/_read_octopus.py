@@ -7,7 +7,8 @@ row per direction (coming-from, deg) of variance *per bin* [m²], then the ``fSp
 Densities are the bin values / (Δf Δdir) with bin-centred Δf.
 
 Every number is checked where it is read (counts positive integers, frequencies positive and
-increasing, directions in [0, 360] deg, variances and HSig finite and ≥ 0, position finite); every
+increasing, directions in [0, 360] deg, variances per bin within 0–1e4 m², HSig within 0–100 m,
+position finite); every
 site must share the first site's frequencies, directions and times. A multi-site file gives a
 ``site`` dimension; a single-site file keeps the ``(time, freq, dir)`` layout.
 """
@@ -25,6 +26,9 @@ _COORDINATE_ATTRS = {"hsig": ("m", "significant wave height stated by the file (
                      "longitude": ("degree_east", "site longitude"), "depth": ("m", "water depth at the site")}
 #: Largest count accepted for nfreqs / ndir (a corrupt header must not drive the reader).
 MAX_BINS = 100_000
+#: Largest variance per (frequency, direction) bin [m²] and HSig [m] accepted: far above any sea
+#: (Hs = 100 m is m0 = 625 m²), far below overflow.
+MAX_VARIANCE, MAX_HSIG = 1e4, 100.0
 
 
 def _csv_numbers(f: TextFile, line: str, what: str, count: int | None = None) -> np.ndarray:
@@ -80,8 +84,8 @@ def _record(f: TextFile, nf: int, nd: int) -> tuple[np.datetime64, float, np.nda
         hsig = float(values[names.index("HSig")])
     except (ValueError, IndexError):
         raise f.error("malformed record summary (date or HSig)") from None
-    if not (np.isfinite(hsig) and hsig >= 0):
-        raise f.error(f"HSig must be finite and >= 0 m, got {hsig:g}")
+    if not (np.isfinite(hsig) and 0 <= hsig <= MAX_HSIG):
+        raise f.error(f"HSig must be finite and within 0–{MAX_HSIG:g} m, got {hsig:g}")
     line = f.next("the freq row")
     if not line.startswith("freq"):
         raise f.error(f"expected the 'freq,...' row, got {line.strip()[:40]!r}")
@@ -96,8 +100,8 @@ def _record(f: TextFile, nf: int, nd: int) -> tuple[np.datetime64, float, np.nda
     table = np.array(table)
     if np.any(table[:, 0] < 0) or np.any(table[:, 0] > 360):
         raise f.error(f"directions must lie in [0, 360] deg, got {table[:, 0].tolist()[:8]}")
-    if np.any(table[:, 1:] < 0):
-        raise f.error("negative variance in the direction rows")
+    if np.any(table[:, 1:] < 0) or np.any(table[:, 1:] > MAX_VARIANCE):
+        raise f.error(f"variance per bin must lie within 0–{MAX_VARIANCE:g} m² in the direction rows")
     for row in ("fSpec", "den"):
         if not f.next(f"the {row} row").startswith(row):
             raise f.error(f"expected the '{row},...' row")

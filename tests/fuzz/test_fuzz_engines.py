@@ -150,8 +150,7 @@ def _run(case: Case, path: Path, folder: Path, loading) -> str | None:
     except Exception as exc:
         tb = traceback.extract_tb(exc.__traceback__)[-1]
         return f"{stage}: raw {type(exc).__name__} at {Path(tb.filename).name}:{tb.lineno}: {str(exc)[:200]}"
-    values = rao.data.values if hasattr(rao, "data") else np.asarray(rao)
-    if not np.all(np.isfinite(values)):
+    if not np.all(np.isfinite(rao.data.values)):
         return "solve: non-finite RAO from a database that validated"
     return None
 
@@ -175,7 +174,7 @@ def test_mutants_fail_cleanly_or_solve_finite(engine, originals, tmp_path):
         path, what = _mutant(case, originals[engine], rng, folder)
         problem = _run(case, path, folder, loading)
         if problem:
-            failures.append(f"seed {seed} [{what}]: {problem}")
+            failures.append(f"SEAKEEP_FUZZ_SEED={SEED} mutant {k} [{what}]: {problem}")
         shutil.rmtree(folder)
     assert not failures, f"{len(failures)} of {MUTANTS} {engine} mutants:\n" + "\n".join(failures[:25])
 

@@ -25,19 +25,20 @@ def test_octopus_mutants_fail_cleanly_or_read_finite(data_dir, tmp_path):
     dataset of finite, non-negative densities."""
     data = (data_dir / "waves" / "spectra" / "octopusfile_docs.oct").read_bytes()
     failures = []
-    for seed in range(MUTANTS):
-        mutant, what = mutate_bytes(random.Random(SEED * 1_000_003 + seed), data)
-        path = tmp_path / f"m{seed}.oct"
+    for k in range(MUTANTS):
+        mutant, what = mutate_bytes(random.Random(SEED * 1_000_003 + k), data)
+        label = f"SEAKEEP_FUZZ_SEED={SEED} mutant {k} [{what}]"
+        path = tmp_path / f"m{k}.oct"
         path.write_bytes(mutant)
         try:
             efth = read_spectra(path).efth.values
         except InputError as exc:
             if path.name not in str(exc) or len(str(exc)) > 600:
-                failures.append(f"seed {seed} [{what}]: message {str(exc)[:200]!r}")
+                failures.append(f"{label}: message {str(exc)[:200]!r}")
             continue
         except Exception as exc:
-            failures.append(f"seed {seed} [{what}]: raw {type(exc).__name__}: {str(exc)[:200]}")
+            failures.append(f"{label}: raw {type(exc).__name__}: {str(exc)[:200]}")
             continue
         if not (np.all(np.isfinite(efth)) and np.all(efth >= 0)):
-            failures.append(f"seed {seed} [{what}]: non-finite or negative density")
+            failures.append(f"{label}: non-finite or negative density")
     assert not failures, "\n".join(failures)

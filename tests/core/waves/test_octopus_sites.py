@@ -79,7 +79,8 @@ def test_sites_with_other_frequencies_are_refused(sample, tmp_path):
     ("nrecs,9", "nrecs,inf", "nrecs must be finite"),
     ("Depth,106.59", "Depth,-5", "site position out of range"),
     ("0.7552", "nan", "HSig must be finite"),
-    ("0,0.0000000,0.0000000", "0,-1.0,0.0000000", "negative variance"),
+    ("0,0.0000000,0.0000000", "0,-1.0,0.0000000", "variance per bin must lie within"),
+    ("0,0.0000000,0.0000000", "0,1e308,0.0000000", "variance per bin must lie within"),
 ])
 def test_hostile_values_are_refused(sample, tmp_path, old, new, message):
     bad = tmp_path / "bad.oct"
