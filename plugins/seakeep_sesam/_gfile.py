@@ -93,14 +93,17 @@ def _check_count(path: Path, rec: SifRecord, expected: int, layout: str) -> None
                            f"{nfield:g} and the record holds {rec.values.size} (truncated or corrupt record?)")
 
 
+#: Largest integer field accepted (indices, counts): a corrupt value must not size arrays or loops.
+MAX_INTEGER = 10**9
+
+
 def _ints(path: Path, rec: SifRecord, positions, names, minimum: int = 1) -> list[int]:
     out = []
     for pos, name in zip(positions, names, strict=True):
-        value = rec.values[pos]
-        value = float(value)
-        if not math.isfinite(value) or value != int(value) or value < minimum:
+        value = float(rec.values[pos])
+        if not (math.isfinite(value) and value == int(value) and minimum <= value <= MAX_INTEGER):
             raise HydroDBError(f"{_where(path, rec)}: field {pos + 1} ({name}) must be an integer ≥ {minimum}, "
-                               f"got {value:g}")
+                               f"got {value:g} (at most {MAX_INTEGER:g} accepted)")
         out.append(int(value))
     return out
 

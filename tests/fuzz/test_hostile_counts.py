@@ -29,8 +29,8 @@ CASES = [
      r"\g<1>1.00000000E+08", {}),
     ("sesam", "sesam", "slowdrift_G1.SIF", "slowdrift_G1.SIF", r"^WDRESREF  1.00000000E\+01",
      "WDRESREF  1.00000000E+09", {}),
-    ("sesam", "sesam", "slowdrift_G1.SIF", "slowdrift_G1.SIF", r"^(WBODY\s+)3.20000000E\+01",
-     r"\g<1>1.00000000E+300", {}),
+    ("sesam", "sesam", "slowdrift_G1.SIF", "slowdrift_G1.SIF",
+     r"^(WDRESREF  1.00000000E\+01  1.00000000E\+00  )1.00000000E\+00", r"\g<1>1.00000000E+308", {}),
 ]
 
 
