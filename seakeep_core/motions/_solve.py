@@ -168,6 +168,13 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
     -------
     MotionRAO
         dims ``(omega, heading, speed, dof)``, per unit wave amplitude.
+
+    Raises
+    ------
+    HydroDBError
+        The database fails :meth:`HydroDB.validate`'s checks (finite, in range; symmetry is not re-checked).
+    InputError
+        Bad arguments, or equations of motion that give non-finite motions (never NaN RAOs).
     """
     from ..hydrodb import HydroDB
 
