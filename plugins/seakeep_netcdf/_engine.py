@@ -96,7 +96,7 @@ def _check(raw: xr.Dataset, path: Path) -> None:
     supported = seakeep_core.HydroDB.schema_version
     try:
         ok = int(version) == supported and float(version) == supported
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):  # text, a list, nan, inf
         ok = False
     if not ok:
         raise seakeep_core.HydroDBError(

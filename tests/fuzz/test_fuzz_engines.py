@@ -185,3 +185,16 @@ def _write_clean(case: Case, originals, tmp_path: Path) -> Path:
     for name, data in originals[case.engine].items():
         (folder / name).write_bytes(data)
     return folder / case.open
+
+
+@pytest.mark.parametrize("version", [np.inf, np.nan, "one"])
+def test_schema_version_inf_nan_or_text_is_refused(originals, tmp_path, version):
+    """Found by the fuzzer (seed 5, mutant 420): ``seakeep_schema = inf`` overflowed ``int()``."""
+    path = tmp_path / "x.nc"
+    path.write_bytes(originals["netcdf"]["box_barge_seakeep.nc"])
+    with xr.open_dataset(path, engine="scipy") as raw:
+        ds = raw.load()
+    path.unlink()
+    ds.assign_attrs(seakeep_schema=version).to_netcdf(path, engine="scipy")
+    with pytest.raises(HydroDBError, match=r"schema version .* is not supported"):
+        sk.open_hydrodb(path, engine="netcdf")
