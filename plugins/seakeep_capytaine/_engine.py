@@ -27,15 +27,27 @@ DOFS = seakeep_core.conventions.DOFS
 _FREQUENCY_DIMS = ("period", "freq", "wavenumber", "wavelength")
 _FORCES = {"excitation": "excitation_force", "froude_krylov": "Froude_Krylov_force",
            "diffraction": "diffraction_force"}
+#: Variables and coordinates read as numbers.
+_NUMERIC = ("added_mass", "radiation_damping", "hydrostatic_stiffness", "inertia_matrix", *_FORCES.values(),
+            "omega", "wave_direction", "forward_speed", "encounter_omega", "encounter_wave_direction", "rho",
+            "g", "water_depth", "rotation_center", "center_of_mass", "center_of_buoyancy", "disp_mass",
+            "draught")
 
 
-def _merge_complex(ds: xr.Dataset) -> xr.Dataset:
-    """Recombine variables split on a ``complex`` dimension (``re``, ``im``) as written to netCDF."""
+def _merge_complex(ds: xr.Dataset, where: str) -> xr.Dataset:
+    """Recombine variables split on a ``complex`` dimension (``re``, ``im``) as written to netCDF.
+
+    The variables seakeep reads must be numeric (checked here, before any arithmetic on them).
+    """
+    for name in _NUMERIC:
+        if name in ds.variables and not np.issubdtype(ds[name].dtype, np.number):
+            raise HydroDBError(f"{where}: {name!r} must be numeric, got dtype {ds[name].dtype}")
     if "complex" not in ds.dims:
         return ds
     labels = [str(v) for v in ds["complex"].values] if "complex" in ds.coords else ["re", "im"]
     if sorted(labels) != ["im", "re"]:
-        raise HydroDBError(f"the 'complex' dimension has labels {labels}; expected 're' and 'im'")
+        raise HydroDBError(f"{where}: the 'complex' dimension has labels {str(labels)[:80]}; expected 're' "
+                           f"and 'im'")
     re, im = labels.index("re"), labels.index("im")
     out = {name: (var.isel(complex=re) + 1j * var.isel(complex=im)) if "complex" in var.dims else var
            for name, var in ds.data_vars.items()}
@@ -150,14 +162,17 @@ def _hull(ds: xr.Dataset, c: np.ndarray, rho: float, g: float, ref: np.ndarray, 
         hull["waterplane_area"] = c[2, 2] / (rho * g)
         # C34 = ρg∫(y − y_r)dA, C35 = −ρg∫(x − x_r)dA about the reference point
         hull["center_of_flotation"] = (ref[:2] + origin[:2] + (-c[2, 4] / c[2, 2], c[2, 3] / c[2, 2]))
-    return {k: v for k, v in hull.items() if np.all(np.isfinite(v))}
+    bad = next((k for k, v in hull.items() if not np.all(np.isfinite(v))), None)
+    if bad is not None:
+        raise HydroDBError(f"{where}: {bad} from the dataset is not finite ({hull[bad]!r})")
+    return hull
 
 
 def _normalise(ds: xr.Dataset, body: str | None, where: str) -> tuple[xr.Dataset, str | None]:
     """Merged complex values, an ``omega`` dimension sorted, the chosen body's DOFs as surge…yaw."""
     if not isinstance(ds, xr.Dataset):
         raise HydroDBError(f"{where}: expected an xarray.Dataset, got {type(ds).__name__}")
-    ds = _merge_complex(ds)
+    ds = _merge_complex(ds, where)
     if "omega" not in ds.dims:
         dim = next((d for d in _FREQUENCY_DIMS if d in ds.dims and "omega" in ds.coords), None)
         if dim is None:
@@ -378,7 +393,8 @@ class CapytaineEngine(HydroDBEngine):
             with xr.open_dataset(path) as raw:
                 ds = raw.load()
         except Exception as exc:  # any failure of the netCDF backends means an unreadable file
-            raise HydroDBError(f"{path}: not a readable netCDF file ({type(exc).__name__}: {exc})") from None
+            text = (str(exc).strip().splitlines() or [""])[0][:100]
+            raise HydroDBError(f"{path}: not a readable netCDF file ({type(exc).__name__}: {text})") from None
         return from_capytaine_dataset(ds, body=body, reference_point=reference_point, origin=origin,
                                       drop_nan_frequencies=drop_nan_frequencies, validate=False,
                                       where=str(path))

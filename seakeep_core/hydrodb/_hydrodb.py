@@ -9,6 +9,7 @@ import numpy as np
 import xarray as xr
 
 from ..errors import HydroDBError, SeakeepWarning
+from ._checks import check_attributes, check_coordinates, check_values
 from ._schema import CONDITION_DIMS, DRAFT_DIM, REQUIRED, SCHEMA_VERSION, VARIABLES, allowed_dims
 
 SYMMETRY_RTOL = 0.05  # real BEM files show a few % at high frequency (AQWA cylinder: 4.4 %)
@@ -57,12 +58,12 @@ class HydroDB:
     @property
     def rho(self) -> float:
         """Water density [kg/m³]."""
-        return float(self.dataset.attrs["rho"])
+        return self._scalar("rho")
 
     @property
     def g(self) -> float:
         """Acceleration of gravity [m/s²]."""
-        return float(self.dataset.attrs["g"])
+        return self._scalar("g")
 
     @property
     def water_depth(self) -> float:
@@ -78,19 +79,29 @@ class HydroDB:
         """Reference point (x, y, z) [m] in ship axes."""
         return np.asarray(self.dataset.attrs["reference_point"], dtype=float)
 
+    def _scalar(self, name: str) -> float:
+        value = self.dataset.attrs.get(name)
+        try:
+            return float(np.asarray(value).reshape(()))
+        except (TypeError, ValueError):
+            where = self.dataset.attrs.get("source_file", "<in memory>")
+            raise HydroDBError(f"{where}: attribute {name!r} must be a number, got {str(value)[:40]!r}") from None
+
     def attr(self, name: str, default=None):
         """A dataset attribute (hull particular) or ``default``."""
         return self.dataset.attrs.get(name, default)
 
     # -- checks ----------------------------------------------------------------------------------
     def validate(self, *, symmetry_rtol: float = SYMMETRY_RTOL, strict_symmetry: bool = True) -> HydroDB:
-        """Check shapes, finiteness, monotone ω, A/B symmetry and heave stiffness.
+        """Check shapes, finiteness and ranges, monotone axes, A/B symmetry and heave stiffness.
 
-        Returns ``self`` so calls chain. Asymmetry |A_ij − A_ji| of A or B beyond ``symmetry_rtol`` relative
-        to √(max_ω |A_ii| · max_ω |A_jj|) (unit-consistent for every DOF pair) is reported, never
-        silently fixed: an error when ``strict_symmetry`` (the default, for databases seakeep
-        computes), a :class:`SeakeepWarning` otherwise (``open_hydrodb`` on third-party files, whose
-        real BEM output often shows a few tens of per cent at irregular frequencies).
+        Returns ``self`` so calls chain. Every attribute, coordinate and value is checked finite and
+        within the ranges of :mod:`seakeep_core.hydrodb._checks` (``docs/hydrodb.md``). Asymmetry
+        |A_ij − A_ji| of A or B beyond ``symmetry_rtol`` relative to √(max_ω |A_ii| · max_ω |A_jj|)
+        (unit-consistent for every DOF pair) is reported, never silently fixed: an error when
+        ``strict_symmetry`` (the default, for databases seakeep computes), a :class:`SeakeepWarning`
+        otherwise (``open_hydrodb`` on third-party files, whose real BEM output often shows a few tens
+        of per cent at irregular frequencies).
 
         Raises
         ------
@@ -102,31 +113,19 @@ class HydroDB:
         for name in REQUIRED:
             if name not in ds:
                 raise HydroDBError(f"{where}: hydro database has no variable {name!r}")
+        check_coordinates(ds, where)
         for name, var in ds.data_vars.items():
             if name in VARIABLES and tuple(var.dims) not in allowed_dims(name):
                 raise HydroDBError(f"{where}: variable {name!r} has dims {var.dims}, expected "
                                    f"{VARIABLES[name][0]} (optionally preceded by {CONDITION_DIMS} in that order)")
-            values = var.values
-            if np.issubdtype(values.dtype, np.number) and not np.all(np.isfinite(values)):
-                bad = np.argwhere(~np.isfinite(values))[0]
-                index = {d: ds[d].values[i].item() for d, i in zip(var.dims, bad, strict=True)
-                         if d in ds.coords}
-                raise HydroDBError(f"{where}: variable {name!r} has a non-finite value at {index}")
-        for attr in ("rho", "g", "water_depth"):
-            if attr == "water_depth" and attr in ds.dims:
-                continue
-            if attr not in ds.attrs or not float(ds.attrs[attr]) > 0:
-                raise HydroDBError(f"{where}: attribute {attr!r} must be > 0, got {ds.attrs.get(attr)!r}")
-        omega = ds["omega"].values
-        if omega.size < 1 or np.any(omega < 0) or np.any(np.diff(omega) <= 0):
-            raise HydroDBError(f"{where}: omega must be >= 0 and strictly increasing, got {omega.tolist()}")
-        if np.any(np.diff(ds["speed"].values) <= 0):
-            raise HydroDBError(f"{where}: speed must be strictly increasing, got {ds['speed'].values}")
+            if name in VARIABLES or np.issubdtype(var.dtype, np.number):
+                check_values(where, str(name), var)
+        check_attributes(ds, where)
         if DRAFT_DIM in ds.dims:
-            drafts = ds[DRAFT_DIM].values
-            if np.any(drafts <= 0) or np.any(np.diff(drafts) <= 0):
-                raise HydroDBError(f"{where}: draft must be > 0 m and strictly increasing, got "
-                                   f"{drafts.tolist()}")
+            drafts = ds[DRAFT_DIM].values if DRAFT_DIM in ds.coords else np.array([np.nan])
+            if not (np.all(drafts > 0) and np.all(np.isfinite(drafts)) and np.all(np.diff(drafts) > 0)):
+                raise HydroDBError(f"{where}: draft must be > 0 m and strictly increasing (and finite), got "
+                                   f"{drafts.tolist()[:20]}")
             if DRAFT_DIM in ds.attrs:
                 raise HydroDBError(f"{where}: both a draft dimension and a scalar draft attribute "
                                    f"({ds.attrs[DRAFT_DIM]!r}); keep only the dimension")
@@ -140,10 +139,6 @@ class HydroDB:
                 if dim in ds.attrs:
                     raise HydroDBError(f"{where}: both a {dim} dimension and a scalar {dim} attribute "
                                        f"({ds.attrs[dim]!r}); keep only the dimension")
-        heading = ds["heading"].values
-        if np.any(np.diff(heading) <= 0) or np.any(heading < 0) or np.any(heading >= 2 * np.pi + 1e-9):
-            raise HydroDBError(f"{where}: heading must be strictly increasing within [0, 2π) rad, got "
-                               f"{np.rad2deg(heading).round(3).tolist()} deg")
         # Symmetry A_ij = A_ji holds at zero speed only; with forward speed the Timman–Newman
         # relations A_ij(U) = A_ji(−U) apply instead, so speed > 0 is not checked.
         for name in ("added_mass", "radiation_damping"):
@@ -203,7 +198,12 @@ class HydroDB:
             base = str(name)[:-3]
             if f"{base}_im" in ds:
                 attrs = {k: v for k, v in ds[name].attrs.items() if k != "complex_part"}
-                ds[base] = (ds[name] + 1j * ds[f"{base}_im"]).assign_attrs(attrs)
+                re, im = ds[name], ds[f"{base}_im"]
+                if re.dims != im.dims or not all(np.issubdtype(v.dtype, np.number) for v in (re, im)):
+                    where = ds.attrs.get("source_file", "<netCDF dataset>")
+                    raise HydroDBError(f"{where}: {name!r} and {base}_im must be numeric with the same dims, "
+                                       f"got {re.dtype}{re.dims} and {im.dtype}{im.dims}")
+                ds[base] = (re + 1j * im).assign_attrs(attrs)
                 ds = ds.drop_vars([name, f"{base}_im"])
         ds["influenced_dof"] = ds["influenced_dof"].astype(str)
         ds["radiating_dof"] = ds["radiating_dof"].astype(str)

@@ -120,14 +120,23 @@ class MotionSystem:
         """Z⁻¹ · rhs for right-hand sides ``rhs`` (n_w, n_h, n_s, 6, n_rhs)."""
         free = self.restraints.free
         try:
-            if free.size == 6:
-                return np.linalg.solve(z, rhs)
-            out = np.zeros(rhs.shape, dtype=complex)  # held DOFs do not move
-            out[..., free, :] = np.linalg.solve(z[..., free[:, None], free], rhs[..., free, :])
-            return out
+            with np.errstate(all="ignore"):
+                if free.size == 6:
+                    xi = np.linalg.solve(z, rhs)
+                else:
+                    xi = np.zeros(rhs.shape, dtype=complex)  # held DOFs do not move
+                    xi[..., free, :] = np.linalg.solve(z[..., free[:, None], free], rhs[..., free, :])
         except np.linalg.LinAlgError:
             raise InputError("the equations of motion are singular for some frequency; check the mass, "
                              "stiffness and damping") from None
+        bad = ~np.isfinite(xi)
+        if np.any(bad):
+            k, h, s = np.argwhere(bad)[0][:3]
+            raise InputError(f"the equations of motion give non-finite motions at omega = {self.omega[k]:.4g} "
+                             f"rad/s, heading = {np.rad2deg(self.heading[h]):.4g} deg, speed = "
+                             f"{self.speed[s]:.4g} m/s; check the mass, stiffness and damping for "
+                             f"non-finite or overflowing values")
+        return xi
 
     def solve(self, additional_damping: np.ndarray | float = 0.0) -> np.ndarray:
         """RAOs ξ (n_w, n_h, n_s, 6) for additional damping broadcastable to (n_w, n_h, n_s, 6, 6)."""
@@ -228,10 +237,12 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
 
     Raises
     ------
+    HydroDBError
+        The database fails :meth:`HydroDB.validate`'s checks (finite, in range; symmetry is not re-checked).
     InputError
         Naming the argument: degrees passed as radians, both of a pair (``headings``/``headings_deg``)
-        given, repeated or non-finite values, negative speeds, or a loading condition that fails
-        ``checks``.
+        given, repeated or non-finite values, negative speeds, a loading condition that fails ``checks``,
+        or equations of motion that give non-finite motions (never NaN RAOs).
     """
     speeds = grid_argument("speeds_kn" if speeds_kn is not None else "speeds",
                            speed_argument("speeds", speeds, speeds_kn, default=0.0),
@@ -282,6 +293,7 @@ def prepare_system(hydrodb, loading, *, damping=(), speeds=(0.0,), headings=None
         raise InputError(f"hydrodb must be a HydroDB (see seakeep_core.open_hydrodb), got {type(hydrodb).__name__}")
     if not isinstance(loading, LoadingCondition):
         raise InputError(f"loading must be a LoadingCondition, got {type(loading).__name__}")
+    hydrodb.validate(symmetry_rtol=np.inf, strict_symmetry=False)  # finite, in range (symmetry: at open)
     models = _as_models(damping)
     db = hydrodb
     if loading.draft is not None:
