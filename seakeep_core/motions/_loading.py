@@ -216,6 +216,7 @@ class LoadingCondition:
         """
         rho, g = _database_constants(hydrodb)
         volume = self.ship_mass(rho) / rho
+        _database_volume(hydrodb, None)  # a corrupt displacement_volume is refused here, naming it
         gmt, gml = self.metacentric_heights(hydrodb, unchecked=unchecked)
         c = np.array(hydrodb.dataset["hydrostatic_stiffness"].values, dtype=float)
         if c.shape != (6, 6) or not np.all(np.isfinite(c)):

@@ -143,7 +143,7 @@ def _run(case: Case, path: Path, folder: Path, loading) -> str | None:
             except SeakeepError as exc:
                 return f"validate raised {type(exc).__name__} (expected HydroDBError): {exc}"
             stage = "solve"
-            rao = sk.solve_motions(db, loading, headings=db.heading)
+            rao = sk.solve_motions(db, loading, headings=db.heading, checks=None)  # WEC-Sim bodies are no ships
     except SeakeepError as exc:
         problem = _check_message(exc, folder) if stage != "solve" else None
         return f"{stage}: {problem}: {str(exc)[:300]}" if problem else None
@@ -163,7 +163,7 @@ def test_mutants_fail_cleanly_or_solve_finite(engine, originals, tmp_path):
         warnings.simplefilter("ignore")
         clean = sk.open_hydrodb(_write_clean(case, originals, tmp_path), engine=case.engine, **case.options)
         loading = _loading(clean)
-        assert np.all(np.isfinite(sk.solve_motions(clean, loading, headings=clean.heading).data.values))
+        assert np.all(np.isfinite(sk.solve_motions(clean, loading, headings=clean.heading, checks=None).data.values))
     salt = zlib.crc32(engine.encode())
     failures = []
     for k in range(MUTANTS):

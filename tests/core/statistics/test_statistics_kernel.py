@@ -140,7 +140,9 @@ def _mirrored_rao(rng, n_w):
 @given(psi=st.floats(0.0, 2 * np.pi), theta_mean=st.floats(0.0, 2 * np.pi), n=st.integers(1, 8))
 def test_port_starboard_symmetry_of_sway_and_roll(psi, theta_mean, n):
     """Mirror the sea (θ → −θ) and the ship heading (ψ → −ψ): sway/roll statistics of a symmetric ship are
-    unchanged (their transfers only change sign). Exact to rounding because the 10° grid is symmetric."""
+    unchanged (their transfers only change sign). Exact up to rounding because the 10° grid is symmetric: the
+    interpolation weights of ψ and −ψ round differently (hypothesis found 1.6e-9 relative on a small moment),
+    so 1e-8 relative and 1e-12 of the largest moment."""
     rng = np.random.default_rng(5)
     omega = np.linspace(0.3, 1.8, 10)
     rao = _mirrored_rao(rng, omega.size)
@@ -153,7 +155,7 @@ def test_port_starboard_symmetry_of_sway_and_roll(psi, theta_mean, n):
     mirrored = type("Sea", (), {"omega": omega, "direction": np.mod(-direction, 2 * np.pi), "variance": var})()
     a = response_moments(transfer, sea, ship_heading=psi)
     b = response_moments(transfer, mirrored, ship_heading=-psi)
-    np.testing.assert_allclose(a.values, b.values, rtol=1e-10, atol=1e-14 * float(np.abs(a).max()))
+    np.testing.assert_allclose(a.values, b.values, rtol=1e-8, atol=1e-12 * float(np.abs(a).max()))
 
 
 # -- bad input ---------------------------------------------------------------------------------
