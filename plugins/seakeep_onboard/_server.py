@@ -12,10 +12,7 @@ import uvicorn
 import seakeep_core as sk
 
 from ._app import create_app
-
-#: Loopback only unless the user asks for the ship's LAN with an explicit host.
-DEFAULT_HOST = "127.0.0.1"
-DEFAULT_PORT = 8750
+from ._defaults import DEFAULT_HOST, DEFAULT_PORT
 
 
 def _bind(host: str, port: int) -> socket.socket:

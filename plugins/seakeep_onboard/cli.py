@@ -13,7 +13,7 @@ def add_parser(sub) -> None:
     """Add the ``onboard`` subcommand to the ``seakeep`` argument parser's subparsers."""
     from pathlib import Path
 
-    from ._server import DEFAULT_HOST, DEFAULT_PORT
+    from ._defaults import DEFAULT_HOST, DEFAULT_PORT
 
     p = sub.add_parser("onboard", help="serve the onboard page: live polar diagram and JSON API (onboard extra)")
     p.add_argument("analysis", type=Path, help="analysis TOML file (with [criteria])")
