@@ -71,3 +71,14 @@ def test_serves_until_interrupted_then_stops_cleanly(tmp_path, spectra_dir):
             proc.wait()
     assert proc.returncode == 0, err
     assert "stopped" in out
+
+
+def test_every_seakeep_command_parses_without_the_onboard_extra():
+    """A plain `pip install .` has no starlette/uvicorn: building the parser (every `seakeep` command) must not
+    import them (CI failed once on exactly this). A fresh interpreter with both imports blocked."""
+    code = ("import sys; sys.modules['uvicorn'] = None; sys.modules['starlette'] = None; "
+            "from seakeep_core.cli import _parser; a = _parser().parse_args(['onboard', 'x.toml']); "
+            "print(a.host, a.port)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == ["127.0.0.1", "8750"]
