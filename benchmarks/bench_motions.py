@@ -1,4 +1,4 @@
-"""Benchmark: motion RAOs for 100 ω × 37 headings × 6 speeds, and the shipped example's motions step.
+"""Benchmark: motion RAOs for 100 ω × 36 headings × 6 speeds, and the shipped example's motions step.
 
 1. The whole `solve_motions` call on a synthetic database and its ratio to the batched
    `numpy.linalg.solve` of the same (22 200 × 6 × 6) systems. Goal: whole call < 0.2 s on 2 cores.
@@ -17,7 +17,7 @@ import numpy as np
 import seakeep_core as sk
 
 
-def _database(n_omega=100, n_heading=37):
+def _database(n_omega=100, n_heading=37):  # the database keeps 0–360° inclusive; the solve takes 36
     omega = np.linspace(0.1, 3.0, n_omega)
     heading = np.linspace(0.0, np.pi, (n_heading + 1) // 2)  # 0–180°, expanded to 360° by symmetry
     rng = np.random.default_rng(1)
@@ -46,9 +46,9 @@ def main():
     lc = sk.LoadingCondition(mass=1.025e7, cog=(60.0, 0.0, 7.0), radii_of_gyration=(7.0, 30.0, 30.0), gmt=1.5,
                              gml=150.0)
     speeds = np.linspace(0.0, 7.5, 6)
-    headings = np.deg2rad(np.arange(0, 361, 10.0))[:37]
+    headings = np.deg2rad(np.arange(0, 360, 10.0))  # 36: 360° is 0° (a repeat is refused)
     damping = sk.damping("linear", fraction={"roll": 0.05})
-    rao = sk.solve_motions(db, lc, damping=damping, speeds=speeds, headings=headings)
+    rao = sk.solve_motions(db, lc, damping=damping, speeds=speeds, headings=headings, checks=None)  # synthetic
     n = rao.data.shape[0] * rao.data.shape[1] * rao.data.shape[2]
     z = np.random.default_rng(0).normal(size=(n, 6, 6)) + 1j * np.eye(6) * 10
     rhs = np.ones((n, 6, 1), complex)
