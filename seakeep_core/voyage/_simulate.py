@@ -16,6 +16,7 @@ an ``executor`` may run in parallel; results do not depend on the executor.
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable, Sequence
 
 import attrs
@@ -23,7 +24,7 @@ import numpy as np
 import xarray as xr
 
 from ..conventions import heading_from_course_deg, ms_to_knots
-from ..errors import InputError
+from ..errors import InputError, SeakeepWarning
 from ..metocean import along_track
 from ._route import Route
 from ._table import UnitHsTable, period_ratio
@@ -89,6 +90,17 @@ def _partitions(ds: xr.Dataset) -> list[tuple[str, str, str, str]]:
     return out
 
 
+def _captured(factory, periods, omega) -> np.ndarray:
+    """Fraction [-] of a unit spectrum's variance inside ``omega`` (trapezoid) for each peak period [s]."""
+    reference = np.geomspace(0.01, 60.0, 6000)
+    omega = np.asarray(omega, dtype=float)
+    out = np.empty(periods.size)
+    for k, tp in enumerate(periods):
+        spectrum = factory(hs=1.0, tp=float(tp))
+        out[k] = np.trapezoid(spectrum.density(omega), omega) / np.trapezoid(spectrum.density(reference), reference)
+    return np.clip(out, 0.0, 1.0)
+
+
 def _departures(departures) -> np.ndarray:
     d = np.atleast_1d(np.asarray(departures, dtype="datetime64[s]"))
     if d.ndim != 1 or d.size == 0:
@@ -130,7 +142,7 @@ def _evaluate_chunk(tables, sea, speed_index, criteria, response_index, leg, n_l
 
 def simulate(route: Route, hindcast: xr.Dataset, transfers: Sequence[xr.DataArray], pack, *, departures,
              step: float = 3 * 3600.0, sea_models: dict | None = None, heading_step: float = np.deg2rad(2.5),
-             n_periods: int = 48, chunk_size: int = 500, executor=None,
+             n_periods: int = 48, chunk_size: int = 500, executor=None, energy_tolerance: float = 1e-2,
              progress: Callable[[str, int, int], None] | None = None) -> xr.Dataset:
     """Sail ``route`` from every departure through ``hindcast`` and check every criterion of ``pack``.
 
@@ -158,6 +170,9 @@ def simulate(route: Route, hindcast: xr.Dataset, transfers: Sequence[xr.DataArra
         Peak periods of the tables, geometric over the range the voyages meet.
     chunk_size : int
         Departures per chunk of work.
+    energy_tolerance : float
+        Warn (once) when more than this fraction of the wave variance met, weighted by Hs², lies outside the
+        transfers' frequency range.
     executor : concurrent.futures.Executor, optional
         Runs the chunks (e.g. ``dask.distributed.Client(...).get_executor()``); ``None``: in this process.
     progress : callable, optional
@@ -203,7 +218,7 @@ def simulate(route: Route, hindcast: xr.Dataset, transfers: Sequence[xr.DataArra
                              f"transfers' speeds {np.round(ms_to_knots(available), 3).tolist()} kn; solve the motions "
                              f"at the route's speeds")
         speeds = available[[int(np.argmin(np.abs(available - s))) for s in speeds]]
-    tables, sea = {}, {}
+    tables, sea, lost = {}, {}, [0.0, 0.0]  # Hs²-weighted variance outside the transfers, and in all
     for part, hs_name, period_name, dir_name in parts:
         model = models.get(part)
         if model is None:
@@ -215,9 +230,19 @@ def simulate(route: Route, hindcast: xr.Dataset, transfers: Sequence[xr.DataArra
         beta = np.mod(np.asarray(sea_raw[dir_name].values) - psi[None, :], 2 * np.pi)
         lo, hi = float(tp.min()), float(tp.max())
         periods = np.geomspace(lo * 0.999, hi * 1.001, n_periods) if hi > lo else np.array([lo * 0.999, lo * 1.001])
-        tables[part] = UnitHsTable.build(transfers, spectrum=factory, spreading=model.spreading, periods=periods,
-                                         heading_step=heading_step, speeds=speeds, orders=orders)
+        with warnings.catch_warnings():  # the energy outside the transfers is reported once, weighted by Hs²
+            warnings.filterwarnings("ignore", message="the frequency grid", category=SeakeepWarning)
+            tables[part] = UnitHsTable.build(transfers, spectrum=factory, spreading=model.spreading,
+                                             periods=periods, heading_step=heading_step, speeds=speeds, orders=orders)
         sea[part] = (hs, tp, beta)
+        captured = np.interp(tp, periods, _captured(factory, periods, transfers[0]["omega"].values))
+        lost[0] += float(np.sum(hs**2 * (1.0 - captured)))
+        lost[1] += float(np.sum(hs**2))
+    if lost[1] > 0 and lost[0] / lost[1] > energy_tolerance:
+        warnings.warn(f"{100 * lost[0] / lost[1]:.3g} % of the wave variance the voyages meet lies outside the "
+                      f"transfers' frequency range [{transfers[0]['omega'].values.min():.3g}, "
+                      f"{transfers[0]['omega'].values.max():.3g}] rad/s, where the responses are taken as zero",
+                      SeakeepWarning, stacklevel=2)
     chunks = [slice(a, min(a + chunk_size, departures.size)) for a in range(0, departures.size, chunk_size)]
     args = [(tables, {p: tuple(x[sl] for x in v) for p, v in sea.items()}, speed_index, criteria, response_index,
              track["leg"], route.n_legs) for sl in chunks]

@@ -136,3 +136,21 @@ def test_unknown_response_and_speed(route, hindcast, barge_transfers, small_pack
     slow = Route(route.waypoints, speed_kn=5.0)
     with pytest.raises(InputError, match="not among the transfers' speeds"):
         simulate(slow, hindcast, barge_transfers, small_pack, departures=DEPARTURES)
+
+
+def test_energy_outside_the_transfers_is_reported_once(route, hindcast, barge_transfers, small_pack):
+    """The barge's RAOs end at 1.6 rad/s: the Hs²-weighted share of the wave variance beyond it is warned once
+    (the tables' per-period warnings are folded into it), and not at all with energy_tolerance=1."""
+    import warnings
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        simulate(route, hindcast, barge_transfers, small_pack, departures=DEPARTURES)
+    texts = [str(w.message) for w in caught if issubclass(w.category, sk.SeakeepWarning)]
+    share = [t for t in texts if "of the wave variance the voyages meet" in t]
+    assert len(share) == 1 and not any(t.startswith("the frequency grid") for t in texts)
+    assert 0.0 < float(share[0].split(" %")[0]) < 100.0
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        simulate(route, hindcast, barge_transfers, small_pack, departures=DEPARTURES, energy_tolerance=1.0)
+    assert not any("voyages meet" in str(w.message) for w in caught)
