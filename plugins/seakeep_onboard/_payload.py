@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 import seakeep_core as sk
@@ -14,7 +12,9 @@ GRID_DIMS = ("ship_heading", "speed")
 def _finite_or_none(values) -> list:
     """Nested lists with NaN/inf as ``None`` (JSON has no NaN)."""
     arr = np.asarray(values, float)
-    return [_finite_or_none(v) for v in arr] if arr.ndim else (float(arr) if math.isfinite(arr) else None)
+    out = arr.astype(object)
+    out[~np.isfinite(arr)] = None
+    return out.tolist()
 
 
 def zone_names(ds) -> list[str]:

@@ -16,6 +16,7 @@ directions ``<g class="waves">``. Nothing refers to an external resource.
 
 from __future__ import annotations
 
+import math
 from html import escape
 
 import numpy as np
@@ -31,7 +32,19 @@ ZONE_LABELS = {"surf_riding": "surf-riding / broaching", "high_wave_attack": "su
 
 
 def _num(x: float, digits: int = 5) -> str:
-    return f"{float(x):.{digits}g}" if np.isfinite(x) else ("inf" if x > 0 else "nan")
+    x = float(x)
+    return f"{x:.{digits}g}" if math.isfinite(x) else ("inf" if x > 0 else "nan")
+
+
+def _nums(values, digits: int) -> list:
+    """:func:`_num` of every element of an array (nested lists of the same shape)."""
+    arr = np.asarray(values, dtype=float)
+    fmt = f"%.{digits}g"
+    flat = [fmt % x if math.isfinite(x) else ("inf" if x > 0 else "nan") for x in arr.ravel().tolist()]
+    if arr.ndim <= 1:
+        return flat
+    n = arr.shape[-1]
+    return [flat[k:k + n] for k in range(0, len(flat), n)]
 
 
 def _xy(c: float, r: float, angle_deg):
@@ -74,6 +87,32 @@ def sector_path(c: float, r0: float, r1: float, a0: float, a1: float) -> str:
     return f"{outer}L{x2:.2f},{y2:.2f}A{r0:.2f},{r0:.2f} 0 {large} 0 {x3:.2f},{y3:.2f}Z"
 
 
+def sector_paths(c: float, r0, r1, a0, a1) -> list[list[str]]:
+    """:func:`sector_path` for every (angle sector i, ring j): radii ``r0``, ``r1`` (n_j,) [px], angles ``a0``,
+    ``a1`` (n_i,) [deg]; the same strings, with the trigonometry done once in numpy."""
+    r0, r1 = np.asarray(r0, dtype=float), np.asarray(r1, dtype=float)
+    a0, a1 = np.deg2rad(np.asarray(a0, dtype=float))[:, None], np.deg2rad(np.asarray(a1, dtype=float))[:, None]
+    large = (np.rad2deg(a1 - a0)[:, 0] > 180).astype(int).tolist()
+    outer = [v.tolist() for v in (c + r1 * np.sin(a0), c - r1 * np.cos(a0), c + r1 * np.sin(a1),
+                                              c - r1 * np.cos(a1))]
+    inner = [v.tolist() for v in (c + r0 * np.sin(a1), c - r0 * np.cos(a1), c + r0 * np.sin(a0),
+                                              c - r0 * np.cos(a0))]
+    rings = [(f"{a:.2f}", f"{b:.2f}", a <= 1e-9) for a, b in zip(r0.tolist(), r1.tolist(), strict=True)]
+    out = []
+    for i, big in enumerate(large):
+        row = []
+        for j, (s0, s1, at_centre) in enumerate(rings):
+            path = (f"M{outer[0][i][j]:.2f},{outer[1][i][j]:.2f}A{s1},{s1} 0 {big} 1 "
+                    f"{outer[2][i][j]:.2f},{outer[3][i][j]:.2f}")
+            if at_centre:
+                row.append(f"{path}L{c:.2f},{c:.2f}Z")
+            else:
+                row.append(f"{path}L{inner[0][i][j]:.2f},{inner[1][i][j]:.2f}A{s0},{s0} 0 {big} 0 "
+                           f"{inner[2][i][j]:.2f},{inner[3][i][j]:.2f}Z")
+        out.append(row)
+    return out
+
+
 def polar_svg(ds: xr.Dataset, *, size: int = 520, show_imo: bool = True, title: str | None = None) -> str:
     """The polar diagram of ``ds`` (from :func:`polar`) as an ``<svg>`` string (module doc for the markup).
 
@@ -105,17 +144,24 @@ def polar_svg(ds: xr.Dataset, *, size: int = 520, show_imo: bool = True, title: 
            f"<title>{escape(title or _title(ds))}</title>", _defs(),
            f'<text x="{size / 2:.1f}" y="{-top / 2 + 4:.1f}" text-anchor="middle" font-size="14">'
            f"{escape(title or _title(ds))}</text>", '<g class="cells" stroke="#ffffff" stroke-width="0.3">']
-    util, status, gov = ds["utilisation"].values, ds["status"].values, ds["governing"].values
+    paths = sector_paths(c, edges_kn[:-1] * scale, edges_kn[1:] * scale, start, end)
     course = ds["course_deg"].values if "course_deg" in ds.coords else ds["heading_deg"].values
-    for i, h in enumerate(ds["heading_deg"].values):
-        for j, v in enumerate(ds["speed_kn"].values):
-            d = sector_path(c, edges_kn[j] * scale, edges_kn[j + 1] * scale, start[i], end[i])
-            out.append(f'<path class="cell" d="{d}" fill="{COLOURS[int(status[i, j])]}" '
-                       f'data-heading_deg="{_num(h, 6)}" data-course_deg="{_num(course[i], 6)}" '
-                       f'data-speed_kn="{_num(v, 5)}" data-utilisation="{_num(util[i, j], 4)}" '
-                       f'data-governing="{escape(str(gov[i, j]))}" data-status="{int(status[i, j])}" '
-                       f'data-value="{_num(value[i, j], 4)}" data-allowable="{_num(allowable[i, j], 4)}" '
-                       f'data-units="{escape(units[i, j])}"/>')
+    heading_s, course_s = _nums(ds["heading_deg"].values, 6), _nums(course, 6)
+    speed_s = _nums(ds["speed_kn"].values, 5)
+    util_s, value_s, allowable_s = _nums(ds["utilisation"].values, 4), _nums(value, 4), _nums(allowable, 4)
+    status = ds["status"].values.astype(int).tolist()
+    names = {g: escape(str(g)) for g in np.unique(ds["governing"].values)}
+    gov = [[names[g] for g in row] for row in ds["governing"].values.tolist()]
+    unit_names = {u: escape(str(u)) for u in np.unique(units)}
+    units_s = [[unit_names[u] for u in row] for row in np.asarray(units).tolist()]
+    for i in range(len(heading_s)):
+        for j in range(len(speed_s)):
+            out.append(f'<path class="cell" d="{paths[i][j]}" fill="{COLOURS[status[i][j]]}" '
+                       f'data-heading_deg="{heading_s[i]}" data-course_deg="{course_s[i]}" '
+                       f'data-speed_kn="{speed_s[j]}" data-utilisation="{util_s[i][j]}" '
+                       f'data-governing="{gov[i][j]}" data-status="{status[i][j]}" '
+                       f'data-value="{value_s[i][j]}" data-allowable="{allowable_s[i][j]}" '
+                       f'data-units="{units_s[i][j]}"/>')
     out.append("</g>")
     if show_imo:
         out.extend(_zones(ds, c, scale, edges_kn, start, end))
