@@ -103,7 +103,7 @@ def polar_case(repeat: int) -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument("--repeat", type=int, default=50)
     args = parser.parse_args()
     polar_case(args.repeat)
 

@@ -128,14 +128,23 @@ class Criterion(Component):
         """
         return self.safety_margin * self._limiting_hs(self._moments(moments))
 
-    def statistic(self, moments: Moments) -> np.ndarray:
-        """The statistic [SI] in a sea state with response moments ``moments``."""
-        return self._statistic(self._moments(moments))
+    def statistic(self, moments: Moments, *, check: bool = True) -> np.ndarray:
+        """The statistic [SI] in a sea state with response moments ``moments``.
 
-    def utilisation(self, moments: Moments) -> np.ndarray:
-        """Hs / Hs_limit [-] of a sea state with response moments ``moments`` (≤ 1: satisfied)."""
+        ``check=False`` skips the finite / non-negative check of the moments, for callers that hold moments
+        straight from the statistics kernel (which guarantees both), e.g. the polar diagram's hot path.
+        """
+        return self._statistic(self._moments(moments) if check else self._orders_of(moments))
+
+    def utilisation(self, moments: Moments, *, check: bool = True) -> np.ndarray:
+        """Hs / Hs_limit [-] of a sea state with response moments ``moments`` (≤ 1: satisfied); ``check`` as
+        for :meth:`statistic`."""
+        m = self._moments(moments) if check else self._orders_of(moments)
         with np.errstate(divide="ignore"):
-            return 1.0 / self.limiting_hs(moments)
+            return 1.0 / (self.safety_margin * self._limiting_hs(m))
+
+    def _orders_of(self, moments: Moments) -> dict[int, np.ndarray]:
+        return {n: moments[n] for n in self.required_orders}
 
     def satisfied(self, moments: Moments) -> np.ndarray:
         """Whether the criterion is met in a sea state with response moments ``moments``."""

@@ -16,7 +16,7 @@ import xarray as xr
 from ..conventions import course_deg_true, ms_to_knots
 from ..criteria._units import SI_UNITS, dimension_of, parse_units
 from ..errors import InputError
-from ..statistics import response_moments
+from ..statistics import moment_array
 from ._imo import ImoGuidance, zone_arrays
 from ._inputs import (
     REFERENCES,
@@ -56,14 +56,16 @@ def utilisations(tr, criteria, index, sea_state, psi, speeds, energy_tolerance, 
     the probability kinds evaluate their statistic again.
     """
     orders = sorted({n for c in criteria for n in c.required_orders})
-    m = response_moments(tr, sea_state, ship_heading=psi, speed=speeds, orders=orders,
-                         energy_tolerance=energy_tolerance).values  # (response, ψ, U, [s,] order)
-    m = np.ascontiguousarray(np.moveaxis(m, -1, 1))  # (response, order, ψ, U, [s]): contiguous per criterion
+    m, _, _, _, _, batched = moment_array(tr, sea_state, ship_heading=psi, speed=speeds, orders=orders,
+                                          energy_tolerance=energy_tolerance)  # (response, order, U, ψ, s)
+    m = np.ascontiguousarray(m.transpose(0, 1, 3, 2, 4) if batched else m[..., 0].transpose(0, 1, 3, 2))
+    # (response, order, ψ, U, [s]): contiguous per criterion
     per = [{n: m[r, k] for k, n in enumerate(orders)} for r in index]
-    util = np.stack([c.utilisation(mc) for c, mc in zip(criteria, per, strict=True)])
+    util = np.stack([c.utilisation(mc, check=False) for c, mc in zip(criteria, per, strict=True)])  # kernel moments
     if not statistics:
         return util
-    stat = [u * c.allowable * c.safety_margin if c.allowable_dimensions[0] == "response" else c.statistic(mc)
+    stat = [u * c.allowable * c.safety_margin if c.allowable_dimensions[0] == "response" else
+            c.statistic(mc, check=False)
             for c, u, mc in zip(criteria, util, per, strict=True)]
     return util, np.stack(stat)
 

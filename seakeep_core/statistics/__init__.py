@@ -9,8 +9,8 @@
 """
 
 from ._inputs import prepare_transfer
-from ._kernel import response_moments
+from ._kernel import moment_array, response_moments
 from ._short_term import Statistics, short_term
 from ._skp import rms_per_unit_hs
 
-__all__ = ["Statistics", "prepare_transfer", "response_moments", "rms_per_unit_hs", "short_term"]
+__all__ = ["Statistics", "moment_array", "prepare_transfer", "response_moments", "rms_per_unit_hs", "short_term"]

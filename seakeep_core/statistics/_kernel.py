@@ -99,6 +99,19 @@ def response_moments(transfer, sea_state, *, ship_heading=None, speed=None, orde
         the transfer's heading coverage (named in degrees), or non-finite transfer values that
         reach a moment (where the sea state has energy; the message names the first one).
     """
+    m, tr, psi, speeds, order, batched = moment_array(
+        transfer, sea_state, ship_heading=ship_heading, speed=speed, orders=orders, g=g, water_depth=water_depth,
+        energy_tolerance=energy_tolerance, method=method, ship_heading_deg=ship_heading_deg, speed_kn=speed_kn)
+    return _as_dataarray(m, tr, psi, speeds, order, sea_state, batched)
+
+
+def moment_array(transfer, sea_state, *, ship_heading=None, speed=None, orders=(0, 1, 2, 4), g=None,
+                 water_depth=None, energy_tolerance=1e-3, method="auto", ship_heading_deg=None, speed_kn=None):
+    """The moments of :func:`response_moments` as a bare array, for hot paths that need no coordinates.
+
+    Same arguments. Returns ``(m, transfer, ship_heading, speed, order, batched)``: ``m`` with axes
+    (response, order, speed, ship_heading, sea_state) [SI²·(rad/s)^n], then the checked inputs.
+    """
     tr = transfer if isinstance(transfer, Transfer) else transfer_arrays(transfer, g, water_depth,
                                                                          check_finite=False)
     omega, direction, variance, batched = sea_state_arrays(sea_state)
@@ -138,7 +151,7 @@ def response_moments(transfer, sea_state, *, ship_heading=None, speed=None, orde
                 moments[rows, ..., seas] = contract(power, we_n, (lo, hi, t), v[seas])
         if not np.all(np.isfinite(moments)):  # NaN/inf in the transfer where the sea has energy propagate here
             tr.raise_non_finite()
-    return _as_dataarray(moments, tr, psi, speeds, order, sea_state, batched)
+    return moments, tr, psi, speeds, order, batched
 
 
 def _check_energy_outside(variance, inside, omega_t, tolerance) -> None:
