@@ -65,10 +65,7 @@ def _cmd_run(args) -> int:
     analysis = load_analysis(args.analysis)
     with ProgressReporter(enabled=not args.quiet) as bar:
         result = run_analysis(analysis, out, progress=bar, overwrite=args.overwrite)
-    print(f"seakeep: wrote {len(result.files)} files to {out}")
-    for name in result.files:
-        print(f"  {name}")
-    return 0
+    return _wrote(out, result.files)
 
 
 def _cmd_voyage(args) -> int:
@@ -81,6 +78,11 @@ def _cmd_voyage(args) -> int:
     vf = load_voyage(args.voyage)
     with ProgressReporter(enabled=not args.quiet) as bar:
         files = run_voyage(vf, out, progress=bar, overwrite=args.overwrite)
+    return _wrote(out, files)
+
+
+def _wrote(out, files) -> int:
+    """Report the files a command wrote into ``out``; exit code 0."""
     print(f"seakeep: wrote {len(files)} files to {out}")
     for name in files:
         print(f"  {name}")

@@ -69,6 +69,12 @@ def _blend(ds: xr.Dataset, dim: str, target: np.ndarray, extrapolate: bool) -> x
     else:
         i0 = np.clip(np.searchsorted(grid, x, side="right") - 1, 0, grid.size - 2)
         i1, t = i0 + 1, (x - grid[i0]) / (grid[i0 + 1] - grid[i0])
+    return blend_along(ds, dim, i0, i1, t, target)
+
+
+def blend_along(ds: xr.Dataset, dim: str, i0, i1, t, new_coord: np.ndarray) -> xr.Dataset:
+    """Blend every variable that has ``dim`` linearly between indices ``i0`` and ``i1`` with weights ``t``;
+    other variables and attributes are kept, and ``dim`` gets the coordinate ``new_coord``."""
     data_vars = {}
     for name, var in ds.data_vars.items():
         if dim not in var.dims:
@@ -81,7 +87,7 @@ def _blend(ds: xr.Dataset, dim: str, target: np.ndarray, extrapolate: bool) -> x
         values = np.take(var.values, i0, axis=axis) * (1.0 - w) + np.take(var.values, i1, axis=axis) * w
         data_vars[name] = xr.Variable(var.dims, values, var.attrs)
     coords = {c: ds.coords[c].variable for c in ds.coords if dim not in ds.coords[c].dims}
-    coords[dim] = xr.Variable(dim, target, ds[dim].attrs)
+    coords[dim] = xr.Variable(dim, new_coord, ds[dim].attrs)
     return xr.Dataset(data_vars, coords=coords, attrs=dict(ds.attrs))
 
 

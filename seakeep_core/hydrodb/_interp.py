@@ -25,7 +25,7 @@ import xarray as xr
 
 from ..conventions import ANTISYMMETRIC_DOFS
 from ..errors import HydroDBError, InputError, SeakeepWarning
-from ._conditions import at_conditions, hull_variables_to_attributes
+from ._conditions import at_conditions, blend_along, hull_variables_to_attributes
 from ._hydrodb import HydroDB
 from ._schema import DRAFT_COORDINATE, DRAFT_DIM, HULL_ATTRIBUTES
 
@@ -71,24 +71,6 @@ def _linear_weights(grid: np.ndarray, target: np.ndarray, dim: str, extrapolate:
     i0 = np.clip(np.searchsorted(grid, x, side="right") - 1, 0, grid.size - 2)
     t = (x - grid[i0]) / (grid[i0 + 1] - grid[i0])
     return i0, i0 + 1, t
-
-
-def _apply_weights(ds: xr.Dataset, dim: str, i0, i1, t, new_coord: np.ndarray) -> xr.Dataset:
-    """Blend every variable that has ``dim``; other variables and attributes are kept."""
-    data_vars = {}
-    for name, var in ds.data_vars.items():
-        if dim not in var.dims:
-            data_vars[name] = var
-            continue
-        axis = var.dims.index(dim)
-        shape = [1] * var.ndim
-        shape[axis] = -1
-        w = t.reshape(shape)
-        values = np.take(var.values, i0, axis=axis) * (1.0 - w) + np.take(var.values, i1, axis=axis) * w
-        data_vars[name] = xr.Variable(var.dims, values, var.attrs)
-    coords = {c: ds.coords[c].variable for c in ds.coords if dim not in ds.coords[c].dims}
-    coords[dim] = xr.Variable(dim, new_coord, ds[dim].attrs)
-    return xr.Dataset(data_vars, coords=coords, attrs=dict(ds.attrs))
 
 
 # -- headings ---------------------------------------------------------------------------------------
@@ -139,7 +121,7 @@ def _interp_heading(ds: xr.Dataset, heading: np.ndarray, extrapolate: bool) -> x
         ds = expand_symmetric_headings(HydroDB(ds)).dataset
         grid = ds["heading"].values
     i0, i1, t, wrapped = _heading_weights(grid, heading, extrapolate, _where(ds))
-    return _apply_weights(ds, "heading", i0, i1, t, wrapped)
+    return blend_along(ds, "heading", i0, i1, t, wrapped)
 
 
 # -- drafts -----------------------------------------------------------------------------------------
@@ -148,7 +130,7 @@ def _at_draft(ds: xr.Dataset, draft, extrapolate: bool) -> xr.Dataset:
     target = _target("draft", draft, "m")
     if DRAFT_DIM in ds.dims:
         i0, i1, t = _linear_weights(ds[DRAFT_DIM].values, target, DRAFT_DIM, extrapolate, where)
-        out = _apply_weights(ds, DRAFT_DIM, i0, i1, t, target)
+        out = blend_along(ds, DRAFT_DIM, i0, i1, t, target)
         if np.ndim(draft) == 0:
             out = out.isel({DRAFT_DIM: 0}, drop=True)
             out.attrs[DRAFT_DIM] = float(target[0])
@@ -375,7 +357,7 @@ def interpolate(db: HydroDB, *, omega=None, heading=None, speed=None, draft=None
         if values is not None:
             target = _target(dim, values, _UNITS[dim])
             i0, i1, t = _linear_weights(ds[dim].values, target, dim, extrapolate, _where(ds))
-            ds = _apply_weights(ds, dim, i0, i1, t, target)
+            ds = blend_along(ds, dim, i0, i1, t, target)
     if heading is not None:
         ds = _interp_heading(ds, _target("heading", heading, "rad"), extrapolate)
     return HydroDB(ds)
