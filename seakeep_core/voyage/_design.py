@@ -26,7 +26,7 @@ from ..criteria._design import design_mpe
 from ..criteria._moments import unit_hs_moments
 from ..criteria._weibull import _fit_class, weibull_cdf
 from ..errors import InputError
-from ..metocean import along_track
+from ..metocean import along_track, is_spectral, spectra_along_track
 from ._route import Route
 from ._simulate import SeaModel, default_sea_models
 from ._table import period_ratio
@@ -45,7 +45,8 @@ def route_scatter(route: Route, hindcast: xr.Dataset, departures, *, step: float
         The voyage plan.
     hindcast : xarray.Dataset
         Canonical met-ocean dataset with total ``hs``, a total period (``tp``, ``tm10``, ``t01`` or
-        ``t02``) and ``dir``.
+        ``t02``) and ``dir``; or a spectral record (as :func:`simulate` takes), whose spectra give Hs, Tz
+        (from m0, m2) and the mean direction directly.
     departures : sequence of datetime64
         Departures pooled into the diagram (e.g. daily over the record, or one season's).
     step : float
@@ -55,7 +56,7 @@ def route_scatter(route: Route, hindcast: xr.Dataset, departures, *, step: float
     sectors : int
         Number of relative-heading sectors (centred on 0 = following seas).
     sea_model : SeaModel, optional
-        Spectrum shape converting the file's period to Tz (default: the total-sea model).
+        Spectrum shape converting the file's period to Tz (default: the total-sea model; bulk records only).
 
     Returns
     -------
@@ -67,18 +68,20 @@ def route_scatter(route: Route, hindcast: xr.Dataset, departures, *, step: float
     from ._simulate import _departures
 
     departures = _departures(departures)
-    period = next((k for k in ("tp", "tm10", "t01", "t02") if k in hindcast), None)
-    if "hs" not in hindcast or period is None or "dir" not in hindcast:
-        raise InputError(f"route_scatter needs the total sea's hs, a period and dir; the hindcast gives "
-                         f"{sorted(hindcast.data_vars)}")
     track = route.track(step)
     times = departures[:, None] + np.round(track["elapsed"]).astype("timedelta64[s]")[None, :]
-    sea = along_track(hindcast, track["lat_deg"], track["lon_deg"], times, variables=["hs", period, "dir"])
-    model = sea_model or default_sea_models()[""]
-    factory = model.factory()
-    tz = np.asarray(sea[period].values) * period_ratio(factory, "t02") / period_ratio(factory, period)
-    hs = np.asarray(sea["hs"].values)
-    beta = np.mod(np.asarray(sea["dir"].values) - heading_from_course_deg(track["course_deg"])[None, :], 2 * np.pi)
+    if is_spectral(hindcast):
+        hs, tz, direction = spectra_along_track(hindcast, track["lat_deg"], track["lon_deg"], times).bulk()
+    else:
+        period = next((k for k in ("tp", "tm10", "t01", "t02") if k in hindcast), None)
+        if "hs" not in hindcast or period is None or "dir" not in hindcast:
+            raise InputError(f"route_scatter needs the total sea's hs, a period and dir; the hindcast gives "
+                             f"{sorted(hindcast.data_vars)}")
+        sea = along_track(hindcast, track["lat_deg"], track["lon_deg"], times, variables=["hs", period, "dir"])
+        factory = (sea_model or default_sea_models()[""]).factory()
+        tz = np.asarray(sea[period].values) * period_ratio(factory, "t02") / period_ratio(factory, period)
+        hs, direction = np.asarray(sea["hs"].values), np.asarray(sea["dir"].values)
+    beta = np.mod(direction - heading_from_course_deg(track["course_deg"])[None, :], 2 * np.pi)
     width = 2 * np.pi / sectors
     sector = np.floor(np.mod(beta + width / 2, 2 * np.pi) / width).astype(int) % sectors
     weight = np.broadcast_to(track["weight"] / 3600.0 / departures.size, hs.shape)

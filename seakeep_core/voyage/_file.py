@@ -29,6 +29,9 @@ SYNTHETIC = {
 HINDCAST = {
     "file": F("path", help="ERA5 / CMEMS / WW3 netCDF file, relative to the voyage file"),
     "aliases": F("params", default={}, help="extra {file_name = canonical_name} entries"),
+    "spectra": F("path", help="a 2-D spectral record instead (WW3 / ERA5 d2fd / … as read_spectra reads), "
+                              "relative to the voyage file"),
+    "spectra_format": F("string", help="the spectral record's format when it cannot be guessed (ww3, era5, …)"),
     "synthetic": F("table", schema=SYNTHETIC, help="generate a synthetic hindcast instead (tests, examples)"),
 }
 VOYAGES = {
@@ -42,6 +45,7 @@ DESIGN = {
     "return_period_years": F("number", **POSITIVE, help="design Hs exceeded once in this many years"),
     "exposure": F("string", choices=("voyage",), help="or: the most probable largest Hs of one voyage"),
     "factor": F("number", default=1.0, **POSITIVE, help="multiplier on the design MPE (guideline factors)"),
+    "hs_bin_m": F("number", default=0.5, **POSITIVE, help="Hs class width of the route scatter diagram [m]"),
 }
 VOYAGE = {
     "schema_version": F("integer", default=1, minimum=1, maximum=1),
@@ -80,9 +84,17 @@ def _time(checker: Checker, value: str, key: str) -> np.datetime64:
 def _hindcast(checker: Checker, table: dict):
     from ..metocean import canonicalise, open_metocean, synthetic_hindcast
 
-    if (table["file"] is None) == (table["synthetic"] is None):
+    given = [k for k in ("file", "spectra", "synthetic") if table[k] is not None]
+    if len(given) != 1:
         raise checker.fail("hindcast", sorted(k for k, v in table.items() if v not in (None, {})),
-                           "exactly one of 'file' or [hindcast.synthetic]")
+                           "exactly one of 'file', 'spectra' or [hindcast.synthetic]")
+    if table["spectra"] is not None:
+        from ..waves import read_spectra
+
+        try:
+            return read_spectra(table["spectra"], format=table["spectra_format"])
+        except SeakeepError as exc:
+            raise AnalysisFileError(f"{checker.file}: key 'hindcast.spectra': {exc}") from None
     if table["file"] is not None:
         try:
             return open_metocean(table["file"], aliases=table["aliases"] or None)

@@ -6,6 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..metocean import is_spectral, mean_hs
+
 
 def _pyplot():
     import matplotlib
@@ -44,19 +46,42 @@ def plot_voyage_utilisation(result, path, *, success_rate: float = 0.9) -> Path:
     return Path(path)
 
 
+def _point_positions(ds, name: str) -> np.ndarray:
+    """A position coordinate [deg] per point (WW3 writes site positions per time too: the first is used)."""
+    var = ds[name]
+    return np.asarray(var.isel(time=0).values if "time" in var.dims else var.values, dtype=float)
+
+
 def plot_route_map(route, hindcast, path, *, step: float = 3600.0) -> Path:
     """The route (waypoints and track) over the hindcast's mean Hs on a plate-carrée map, PNG.
+
+    A spectral record is drawn as the Hs of its mean spectrum per grid cell, or per site (markers).
 
     No coastline is drawn (the hindcast's NaN cells, if any, show land); axes are latitude/longitude [deg].
     """
     plt = _pyplot()
     track = route.track(step)
-    mean_hs = hindcast["hs"].mean("time").values
     fig, ax = plt.subplots(figsize=(8, 4.8), layout="constrained")
-    lon, lat = hindcast["lon"].values, hindcast["lat"].values
-    mesh = ax.pcolormesh(lon, lat, mean_hs, shading="nearest", cmap="Blues")
-    fig.colorbar(mesh, ax=ax, label="mean Hs over the record [m]", shrink=0.6, pad=0.02)
-    ax.plot(track["lon_deg"], track["lat_deg"], color="tab:red", lw=1.8, label="route (geodesic legs)")
+    if is_spectral(hindcast):
+        field = mean_hs(hindcast)
+        lat_name = "latitude" if "latitude" in hindcast.variables else "lat"
+        lon_name = "longitude" if "longitude" in hindcast.variables else "lon"
+        lat, lon = _point_positions(hindcast, lat_name), _point_positions(hindcast, lon_name)
+        label = "Hs of the record's mean spectrum [m]"
+    else:
+        field, lat, lon = hindcast["hs"].mean("time"), hindcast["lat"].values, hindcast["lon"].values
+        label = "mean Hs over the record [m]"
+    if "site" in field.dims:
+        mesh = ax.scatter(lon, lat, c=field.values, cmap="Blues", edgecolors="k", s=40, zorder=3,
+                          label="spectral record sites")
+    else:
+        mesh = ax.pcolormesh(lon, lat, field.transpose(*[d for d in field.dims if "lat" in d],
+                                                       *[d for d in field.dims if "lon" in d]).values,
+                             shading="nearest", cmap="Blues")
+    fig.colorbar(mesh, ax=ax, label=label, shrink=0.6, pad=0.02)
+    line_lon = np.concatenate([route.waypoints[:1, 1], track["lon_deg"], route.waypoints[-1:, 1]])
+    line_lat = np.concatenate([route.waypoints[:1, 0], track["lat_deg"], route.waypoints[-1:, 0]])
+    ax.plot(line_lon, line_lat, color="tab:red", lw=1.8, label="route (geodesic legs)")
     ax.plot(route.waypoints[:, 1], route.waypoints[:, 0], "o", color="tab:red", ms=4)
     ax.annotate("departure", (route.waypoints[0, 1], route.waypoints[0, 0]), textcoords="offset points",
                 xytext=(5, 5), fontsize=8)
@@ -66,7 +91,7 @@ def plot_route_map(route, hindcast, path, *, step: float = 3600.0) -> Path:
     ax.set_ylabel("latitude [deg]")
     ax.set_aspect(1.0 / np.cos(np.deg2rad(np.mean(lat))))
     ax.set_title(f"{route.name}: {route.distance / 1852:.0f} nm, {route.duration / 86400:.1f} days", fontsize=10)
-    ax.legend(fontsize=8, loc="lower left")
+    ax.legend(fontsize=8, loc="best")
     fig.savefig(path, dpi=110, metadata={"Software": None})
     plt.close(fig)
     return Path(path)

@@ -36,7 +36,7 @@ def run_voyage(vf, out_dir, *, progress=None, overwrite: bool = False) -> list[s
     result = simulate(vf.route, vf.hindcast, transfers, a.criteria, departures=vf.departures, step=vf.step,
                       progress=report)
     design = design_values(result, vf.success_rate)
-    scatter = route_scatter(vf.route, vf.hindcast, vf.departures, step=vf.step)
+    scatter = route_scatter(vf.route, vf.hindcast, vf.departures, step=vf.step, hs_bins=vf.design["hs_bin_m"])
     dhs = design_hs(scatter, return_period_years=vf.design["return_period_years"], exposure=vf.design["exposure"])
     responses = design_responses(transfers, float(dhs["design_hs"]), speed=float(speeds[0]),
                                  factor=vf.design["factor"])
@@ -50,6 +50,13 @@ def run_voyage(vf, out_dir, *, progress=None, overwrite: bool = False) -> list[s
         _summary(tmp, vf, result, design, dhs, responses, speeds)
         files = sorted(p.name for p in tmp.iterdir())
     return files
+
+
+def _source(hindcast) -> str:
+    """What the hindcast is, without absolute paths (summaries are reproducible)."""
+    if "source" in hindcast.attrs:
+        return str(hindcast.attrs["source"])
+    return f"{hindcast.attrs.get('source_format', 'spectral')} 2-D spectra"
 
 
 def _edge(values, units):
@@ -91,7 +98,7 @@ def _summary(out, vf, result, design, dhs, responses, speeds) -> None:
     route = vf.route
     lines = [f"# {vf.title}", "", f"route: {route.name}, {route.distance / 1852:.0f} nm in {route.n_legs} legs at "
              f"{', '.join(f'{v:.1f}' for v in ms_to_knots(speeds))} kn, {route.duration / 86400:.1f} days",
-             f"hindcast: {vf.hindcast.attrs.get('source', '')}; partitions used: {result.attrs['partitions']}",
+             f"hindcast: {_source(vf.hindcast)}; partitions used: {result.attrs['partitions']}",
              f"voyages: {result.sizes['departure']} departures from "
              f"{np.datetime_as_string(result.departure.values[0], unit='D')} to "
              f"{np.datetime_as_string(result.departure.values[-1], unit='D')}",

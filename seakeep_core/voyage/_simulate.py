@@ -25,7 +25,9 @@ import xarray as xr
 
 from ..conventions import heading_from_course_deg, ms_to_knots
 from ..errors import InputError, SeakeepWarning
-from ..metocean import along_track
+from ..metocean import along_track, is_spectral, spectra_along_track
+from ..statistics import prepare_transfer
+from ..statistics._kernel import moment_array
 from ._route import Route
 from ._table import UnitHsTable, period_ratio
 
@@ -112,14 +114,37 @@ def _departures(departures) -> np.ndarray:
     return d
 
 
-def _evaluate_chunk(tables, sea, speed_index, criteria, response_index, leg, n_legs):
-    """Utilisation maxima of one chunk of departures (module-level so that executors can pickle it)."""
+def _table_chunk(tables, sea, speed_index, criteria, response_index, leg, n_legs):
+    """Utilisation maxima of one chunk of departures from unit-Hs tables (module level: executors pickle it)."""
     total = None
     for part, table in tables.items():
         hs, tp, beta = sea[part]
         m = table.moments(tp, beta, speed_index) * (hs**2)[..., None, None]
         total = m if total is None else total + m
     orders = next(iter(tables.values())).orders
+    return _maxima(total, orders, criteria, response_index, leg, n_legs)
+
+
+def _spectral_chunk(transfer, spectra, psi, speed, orders, criteria, response_index, leg, n_legs):
+    """Utilisation maxima of one chunk of departures from the spectra met (one kernel call per sample)."""
+    n_dep, n_sample = spectra.time_index.shape
+    total = np.empty((n_dep, n_sample, transfer.values.shape[0], len(orders)))
+    for j in range(n_sample):
+        sea = _Sea(spectra.omega, spectra.direction, spectra.variance_at(j))
+        m = moment_array(transfer, sea, ship_heading=psi[j], speed=speed[j], orders=orders, energy_tolerance=1.0)[0]
+        total[:, j] = m[:, :, 0, 0, :].transpose(2, 0, 1)  # (response, order, 1, 1, departure) → (departure, …)
+    return _maxima(total, orders, criteria, response_index, leg, n_legs)
+
+
+@attrs.frozen
+class _Sea:
+    omega: np.ndarray
+    direction: np.ndarray
+    variance: np.ndarray
+
+
+def _maxima(total, orders, criteria, response_index, leg, n_legs):
+    """Per criterion: the largest utilisation on each leg, the voyage maximum and where, the largest statistic."""
     n_dep = total.shape[0]
     per_leg = np.full((len(criteria), n_dep, n_legs), -np.inf)
     statistic = np.empty((len(criteria), n_dep))
@@ -140,6 +165,29 @@ def _evaluate_chunk(tables, sea, speed_index, criteria, response_index, leg, n_l
     return per_leg, worst, worst_sample, statistic
 
 
+def _run_chunks(function, args, executor, progress):
+    """``function(*a)`` for every chunk, in this process or on ``executor``; results in chunk order."""
+    report = progress or (lambda *a: None)
+    results = []
+    if executor is None:
+        for k, a in enumerate(args):
+            results.append(function(*a))
+            report("voyages", k + 1, len(args))
+    else:
+        futures = [executor.submit(function, *a) for a in args]
+        for k, f in enumerate(futures):
+            results.append(f.result())
+            report("voyages", k + 1, len(args))
+    return [np.concatenate([r[i] for r in results], axis=1) for i in range(4)]
+
+
+def _warn_outside(lost: float, total: float, omega, tolerance: float) -> None:
+    if total > 0 and lost / total > tolerance:
+        warnings.warn(f"{100 * lost / total:.3g} % of the wave variance the voyages meet lies outside the "
+                      f"transfers' frequency range [{np.min(omega):.3g}, {np.max(omega):.3g}] rad/s, where the "
+                      f"responses are taken as zero", SeakeepWarning, stacklevel=3)
+
+
 def simulate(route: Route, hindcast: xr.Dataset, transfers: Sequence[xr.DataArray], pack, *, departures,
              step: float = 3 * 3600.0, sea_models: dict | None = None, heading_step: float = np.deg2rad(2.5),
              n_periods: int = 48, chunk_size: int = 500, executor=None, energy_tolerance: float = 1e-2,
@@ -151,7 +199,11 @@ def simulate(route: Route, hindcast: xr.Dataset, transfers: Sequence[xr.DataArra
     route : Route
         The voyage plan (its own ``departure`` is ignored; ``departures`` place it in time).
     hindcast : xarray.Dataset
-        Canonical met-ocean dataset (:func:`~seakeep_core.metocean.open_metocean`), gridded.
+        Canonical met-ocean dataset (:func:`~seakeep_core.metocean.open_metocean`), gridded; or a spectral
+        record (wavespectra-style ``efth`` over time, sites or a grid, ``freq`` and ``dir``, as
+        :func:`~seakeep_core.waves.read_spectra` reads WW3, ERA5 ``d2fd``…), whose 2-D spectra are then met
+        as they are (nearest site or cell, linear in time; ``sea_models``, ``heading_step`` and
+        ``n_periods`` do not apply).
     transfers : sequence of xarray.DataArray
         Response transfer functions per unit wave amplitude (``Response.transfer(motions)``), labelled
         as the criteria name them, with the route's speeds among their ``speed`` values [m/s].
@@ -204,20 +256,51 @@ def simulate(route: Route, hindcast: xr.Dataset, transfers: Sequence[xr.DataArra
     models = {**default_sea_models(), **(sea_models or {})}
     track = route.track(step)
     times = departures[:, None] + np.round(track["elapsed"]).astype("timedelta64[s]")[None, :]
+    psi = heading_from_course_deg(track["course_deg"])
+    speeds = _route_speeds(route, transfers)
+    speed_index = np.searchsorted(np.unique(route.speed), route.speed[track["leg"]])
+    chunks = [slice(a, min(a + chunk_size, departures.size)) for a in range(0, departures.size, chunk_size)]
+    if is_spectral(hindcast):
+        spectra = spectra_along_track(hindcast, track["lat_deg"], track["lon_deg"], times)
+        transfer = prepare_transfer(transfers)
+        omega_t = np.asarray(transfer.omega)
+        m0 = spectra.variance.sum(axis=(2, 3))
+        outside = spectra.variance[:, :, (spectra.omega < omega_t.min()) | (spectra.omega > omega_t.max())]
+        _warn_outside(float(spectra.blend(outside.sum(axis=(2, 3))).sum()), float(spectra.blend(m0).sum()), omega_t,
+                      energy_tolerance)
+        args = [(transfer, spectra.rows(sl), psi, speeds[speed_index], orders, criteria, response_index,
+                 track["leg"], route.n_legs) for sl in chunks]
+        maxima = _run_chunks(_spectral_chunk, args, executor, progress)
+        hs_total, parts = spectra.hs(), "2-D spectra"
+    else:
+        tables, sea, hs_total, parts = _tables(hindcast, track, times, psi, transfers, speeds, models, orders,
+                                               heading_step, n_periods, energy_tolerance)
+        args = [(tables, {p: tuple(x[sl] for x in v) for p, v in sea.items()}, speed_index, criteria, response_index,
+                 track["leg"], route.n_legs) for sl in chunks]
+        maxima = _run_chunks(_table_chunk, args, executor, progress)
+    return _assemble(route, departures, criteria, *maxima, step, times, hs_total, parts, labels, transfers)
+
+
+def _route_speeds(route, transfers) -> np.ndarray:
+    """The route's distinct speeds [m/s], snapped to the transfers' speed values (which must hold them)."""
+    speeds = np.unique(route.speed)
+    available = np.asarray(transfers[0]["speed"].values, dtype=float) if "speed" in transfers[0].dims else None
+    if available is None:
+        return speeds
+    far = [float(s) for s in speeds if not np.any(np.isclose(available, s, rtol=1e-4, atol=1e-6))]
+    if far:
+        raise InputError(f"route speeds {np.round(ms_to_knots(far), 3).tolist()} kn are not among the "
+                         f"transfers' speeds {np.round(ms_to_knots(available), 3).tolist()} kn; solve the motions "
+                         f"at the route's speeds")
+    return available[[int(np.argmin(np.abs(available - s))) for s in speeds]]
+
+
+def _tables(hindcast, track, times, psi, transfers, speeds, models, orders, heading_step, n_periods,
+            energy_tolerance):
+    """Unit-Hs tables per partition and the (Hs, Tp, β) met by every (departure, sample)."""
     parts = _partitions(hindcast)
     names = [v for p in parts for v in p[1:]]
     sea_raw = along_track(hindcast, track["lat_deg"], track["lon_deg"], times, variables=names)
-    psi = heading_from_course_deg(track["course_deg"])
-    speeds = np.unique(route.speed)
-    speed_index = np.searchsorted(speeds, route.speed[track["leg"]])
-    available = np.asarray(transfers[0]["speed"].values, dtype=float) if "speed" in transfers[0].dims else None
-    if available is not None:
-        far = [float(s) for s in speeds if not np.any(np.isclose(available, s, rtol=1e-4, atol=1e-6))]
-        if far:
-            raise InputError(f"route speeds {np.round(ms_to_knots(far), 3).tolist()} kn are not among the "
-                             f"transfers' speeds {np.round(ms_to_knots(available), 3).tolist()} kn; solve the motions "
-                             f"at the route's speeds")
-        speeds = available[[int(np.argmin(np.abs(available - s))) for s in speeds]]
     tables, sea, lost = {}, {}, [0.0, 0.0]  # Hs²-weighted variance outside the transfers, and in all
     for part, hs_name, period_name, dir_name in parts:
         model = models.get(part)
@@ -238,41 +321,18 @@ def simulate(route: Route, hindcast: xr.Dataset, transfers: Sequence[xr.DataArra
         captured = np.interp(tp, periods, _captured(factory, periods, transfers[0]["omega"].values))
         lost[0] += float(np.sum(hs**2 * (1.0 - captured)))
         lost[1] += float(np.sum(hs**2))
-    if lost[1] > 0 and lost[0] / lost[1] > energy_tolerance:
-        warnings.warn(f"{100 * lost[0] / lost[1]:.3g} % of the wave variance the voyages meet lies outside the "
-                      f"transfers' frequency range [{transfers[0]['omega'].values.min():.3g}, "
-                      f"{transfers[0]['omega'].values.max():.3g}] rad/s, where the responses are taken as zero",
-                      SeakeepWarning, stacklevel=2)
-    chunks = [slice(a, min(a + chunk_size, departures.size)) for a in range(0, departures.size, chunk_size)]
-    args = [(tables, {p: tuple(x[sl] for x in v) for p, v in sea.items()}, speed_index, criteria, response_index,
-             track["leg"], route.n_legs) for sl in chunks]
-    report = progress or (lambda *a: None)
-    results = []
-    if executor is None:
-        for k, a in enumerate(args):
-            results.append(_evaluate_chunk(*a))
-            report("voyages", k + 1, len(args))
-    else:
-        futures = [executor.submit(_evaluate_chunk, *a) for a in args]
-        for k, f in enumerate(futures):
-            results.append(f.result())
-            report("voyages", k + 1, len(args))
-    per_leg = np.concatenate([r[0] for r in results], axis=1)
-    worst = np.concatenate([r[1] for r in results], axis=1)
-    worst_sample = np.concatenate([r[2] for r in results], axis=1)
-    statistic = np.concatenate([r[3] for r in results], axis=1)
-    return _assemble(route, departures, criteria, per_leg, worst, worst_sample, statistic, step, times, sea_raw,
-                     parts, labels, transfers)
+    _warn_outside(lost[0], lost[1], transfers[0]["omega"].values, energy_tolerance)
+    hs_total = np.sqrt(sum(np.asarray(sea_raw[p[1]].values) ** 2 for p in parts))
+    return tables, sea, hs_total, ", ".join(p[0] or "total" for p in parts)
 
 
-def _assemble(route, departures, criteria, per_leg, worst, worst_sample, statistic, step, times, sea_raw, parts,
+def _assemble(route, departures, criteria, per_leg, worst, worst_sample, statistic, step, times, hs_total, parts,
               labels, transfers):
     keys = [c.key for c in criteria]
     overall = worst.max(axis=0)
     gov = np.argmax(worst, axis=0)
     n_dep = departures.size
     sample = worst_sample[gov, np.arange(n_dep)]
-    hs_total = np.sqrt(sum(np.asarray(sea_raw[p[1]].values) ** 2 for p in parts))
     units = {lab: str(t.attrs.get("units", "")) for lab, t in zip(labels, transfers, strict=True)}
     success = overall <= 1.0
     ds = xr.Dataset(
@@ -296,7 +356,7 @@ def _assemble(route, departures, criteria, per_leg, worst, worst_sample, statist
                 "statistic_units": ("criterion", np.asarray([units.get(c.response, "") for c in criteria], dtype=str)),
                 "allowable": ("criterion", np.asarray([c.allowable * c.safety_margin for c in criteria]),
                               {"long_name": "allowable value, safety margin included (SI units of the statistic)"})},
-        attrs={"route": route.name, "step_s": step, "partitions": ", ".join(p[0] or "total" for p in parts),
+        attrs={"route": route.name, "step_s": step, "partitions": parts,
                "duration_h": route.duration / 3600.0, "distance_nm": route.distance / 1852.0})
     return ds
 

@@ -80,3 +80,47 @@ def test_voyage_never_replaces_a_folder_it_did_not_write(tmp_path, capsys):
     assert (out / "notes.txt").read_text(encoding="utf-8") == "mine"
     assert main(["voyage", str(path), "--quiet", "--overwrite"]) == 0
     assert not (out / "notes.txt").exists() and (out / "voyages.csv").is_file()
+
+
+SPECTRAL = """
+title = "spectral voyage"
+analysis = "{analysis}"
+[route]
+waypoints = [[20.3, 92.4], [19.5, 91.8]]
+speed_kn = 8.0
+[hindcast]
+spectra = "{spectra}"
+[voyages]
+first_departure = "2014-12-01"
+last_departure = "2014-12-04"
+interval_days = 0.5
+[design]
+exposure = "voyage"
+hs_bin_m = 0.02
+"""
+
+
+def test_voyage_cli_on_a_spectral_record(tmp_path, data_dir):
+    """[hindcast] spectra = a WW3 point file: the voyages meet its 2-D spectra; the map marks the sites."""
+    import warnings
+
+    import seakeep_core as sk
+
+    text = SPECTRAL.replace("{spectra}", (data_dir / "waves/spectra/wavespectra/ww3file.nc").as_posix())
+    path = _write(tmp_path, text)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", sk.SeakeepWarning)  # the barge database stops at 1.6 rad/s
+        assert main(["voyage", str(path), "--quiet"]) == 0
+    out = tmp_path / "trip-results"
+    summary = (out / "summary.md").read_text()
+    assert "ww3_netcdf 2-D spectra" in summary and "2-D spectra" in summary
+    assert len((out / "voyages.csv").read_text().splitlines()) == 1 + 7
+    assert (out / "route_map.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_voyage_file_with_two_hindcasts_is_refused(tmp_path, capsys, data_dir):
+    ww3 = (data_dir / "waves/spectra/wavespectra/ww3file.nc").as_posix()
+    text = SPECTRAL.replace("{spectra}", ww3).replace("[hindcast]\n", f'[hindcast]\nfile = "{ww3}"\n')
+    assert main(["voyage", str(_write(tmp_path, text)), "--quiet"]) == 2
+    assert "exactly one of 'file', 'spectra'" in capsys.readouterr().err
+    assert not (tmp_path / "trip-results").exists()
