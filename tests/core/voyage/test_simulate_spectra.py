@@ -149,3 +149,18 @@ def test_spectral_track_errors(ww3):
         spectra_along_track(ww3, [19.9], [92.0], np.array([["2015-01-01"]], dtype="datetime64[s]"))
     with pytest.raises(InputError, match="no 'time' dim"):
         spectra_along_track(ww3.isel(time=0), [19.9], [92.0], t)
+
+
+def test_executor_equals_serial_on_spectra(ww3, barge_transfers, small_pack):
+    """Chunks run on a process pool give the serial result exactly (the chunk payload pickles)."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    route = Route([(20.3, 92.4), (19.5, 91.8)], speed_kn=SPEED_KN)
+    departures = np.arange("2014-12-01T00", "2014-12-04T12", np.timedelta64(6, "h"), dtype="datetime64[s]")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", sk.SeakeepWarning)
+        serial = simulate(route, ww3, barge_transfers, small_pack, departures=departures, chunk_size=4)
+        with ProcessPoolExecutor(max_workers=2) as pool:
+            parallel = simulate(route, ww3, barge_transfers, small_pack, departures=departures, chunk_size=4,
+                                executor=pool)
+    np.testing.assert_array_equal(serial["utilisation"].values, parallel["utilisation"].values)
