@@ -19,6 +19,7 @@ _EXPORTS: dict[str, str] = {
     # plugin machinery
     "hookimpl": ".hookspecs",
     "Component": ".components",
+    "Command": ".commands",
     "Registry": ".registry",
     "default_registry": ".registry",
     # hydrodynamic databases

@@ -15,8 +15,11 @@ from . import __version__
 from ._progress import ProgressReporter
 from .errors import InputError, SeakeepError
 
+BUILT_IN = ("run", "validate", "voyage", "plugins", "hydro")
 
-def _parser() -> argparse.ArgumentParser:
+
+def _parser(plugin_commands: dict | None = None) -> argparse.ArgumentParser:
+    """The argument parser; ``plugin_commands`` (name → Command class) adds the plugins' subcommands."""
     p = argparse.ArgumentParser(prog="seakeep", description="Ship seakeeping analysis: from a hydrodynamic "
                                 "database to motions, statistics, criteria and operability.")
     p.add_argument("--version", action="version", version=f"seakeep {__version__}")
@@ -50,10 +53,28 @@ def _parser() -> argparse.ArgumentParser:
     info = hsub.add_parser("info", help="summarise a hydro database file")
     info.add_argument("path", type=Path)
     info.add_argument("--engine", default=None)
-    from seakeep_onboard import cli as onboard_cli
-
-    onboard_cli.add_parser(sub)
+    for name, command in (plugin_commands or {}).items():
+        command.add_arguments(sub.add_parser(name, help=command.description))
     return p
+
+
+def _plugin_commands(argv: list[str]) -> dict:
+    """The plugins' commands (name → class), loaded only when ``argv`` names no built-in command.
+
+    A plugin command named like a built-in one is an error naming its plugin.
+    """
+    first = next((a for a in argv if not a.startswith("-")), None)
+    if first in BUILT_IN:
+        return {}
+    from .errors import PluginError
+    from .registry import default_registry
+
+    commands = {}
+    for entry in default_registry().list("command"):
+        if entry.name in BUILT_IN:
+            raise PluginError(f"plugin {entry.source} adds a command {entry.name!r}, which seakeep already has")
+        commands[entry.name] = entry.obj
+    return commands
 
 
 def _cmd_run(args) -> int:
@@ -133,11 +154,13 @@ def _cmd_hydro(args) -> int:
     return 2
 
 
-def _cmd_onboard(args) -> int:
-    from seakeep_onboard import cli as onboard_cli
+def _plugin_runner(command):
+    """Run a plugin command with a progress reporter (quiet when the command has ``--quiet`` and it is set)."""
+    def run(args) -> int:
+        with ProgressReporter(enabled=not getattr(args, "quiet", False)) as bar:
+            return command.run(args, bar)
 
-    with ProgressReporter(enabled=not args.quiet) as bar:
-        return onboard_cli.run(args, bar)
+    return run
 
 
 def _report_warnings(caught: list) -> None:
@@ -158,10 +181,18 @@ def main(argv: list[str] | None = None) -> int:
 
     Warnings raised while a command runs are collected and printed once each at the end.
     """
-    parser = _parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    try:
+        plugin_commands = _plugin_commands(argv)
+    except SeakeepError as exc:
+        print(f"seakeep: error: {exc}", file=sys.stderr)
+        return 2
+    parser = _parser(plugin_commands)
     args = parser.parse_args(argv)
     commands = {"run": _cmd_run, "validate": _cmd_validate, "plugins": _cmd_plugins, "hydro": _cmd_hydro,
-                "voyage": _cmd_voyage, "onboard": _cmd_onboard}
+                "voyage": _cmd_voyage}
+    for name, command in plugin_commands.items():
+        commands[name] = _plugin_runner(command)
     if args.command is None:
         parser.print_help()
         return 2

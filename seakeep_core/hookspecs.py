@@ -130,3 +130,18 @@ def seakeep_criterion_kinds():
 
     .. versionadded:: 0.1
     """
+
+
+@hookspec
+def seakeep_commands():
+    """Return command classes (``seakeep <name>`` subcommands).
+
+    Returns
+    -------
+    list of type[seakeep_core.commands.Command]
+        Classes with ClassVars ``name`` (the subcommand) and ``description`` (its help line) implementing
+        the classmethods ``add_arguments(parser)`` and ``run(args, progress) -> int``. A name the core CLI
+        already uses is an error.
+
+    .. versionadded:: 0.1
+    """

@@ -1,7 +1,7 @@
 """Look up registered components: ``seakeep_core.plugins.list(kind)`` and ``get(kind, name)``.
 
 Kinds: ``hydrodb_engine``, ``damping``, ``response``, ``spectrum``, ``spreading``,
-``criteria_pack``, ``criterion_kind``.
+``criteria_pack``, ``criterion_kind``, ``command``.
 """
 
 from __future__ import annotations

@@ -39,6 +39,7 @@ HOOK_KINDS: dict[str, str] = {
     "seakeep_spreading_functions": "spreading",
     "seakeep_criteria_packs": "criteria_pack",
     "seakeep_criterion_kinds": "criterion_kind",
+    "seakeep_commands": "command",
 }
 KINDS: tuple[str, ...] = tuple(HOOK_KINDS.values())
 #: Kinds whose hooks return instances (:class:`DataComponent`) → what a plugin must return.

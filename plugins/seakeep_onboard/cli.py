@@ -9,24 +9,33 @@ import seakeep_core as sk
 from . import INSTALL_HINT, missing_requirements
 
 
-def add_parser(sub) -> None:
-    """Add the ``onboard`` subcommand to the ``seakeep`` argument parser's subparsers."""
-    from pathlib import Path
+class OnboardCommand(sk.Command):
+    """``seakeep onboard``."""
 
-    from ._defaults import DEFAULT_HOST, DEFAULT_PORT
+    name = "onboard"
+    description = "serve the onboard page: live polar diagram and JSON API (onboard extra)"
 
-    p = sub.add_parser("onboard", help="serve the onboard page: live polar diagram and JSON API (onboard extra)")
-    p.add_argument("analysis", type=Path, help="analysis TOML file (with [criteria])")
-    p.add_argument("--forecast", type=Path, default=None, help="forecast file for the weather windows")
-    p.add_argument("--duration-h", type=float, default=6.0,
-                   help="hours the operation needs, for the weather windows (default 6)")
-    p.add_argument("--spectra", type=Path, default=None,
-                   help="folder of measured spectrum files the page may pick from (nothing outside it is read)")
-    p.add_argument("--port", type=int, default=DEFAULT_PORT, help=f"TCP port (default {DEFAULT_PORT})")
-    p.add_argument("--host", default=DEFAULT_HOST,
-                   help=f"address to bind (default {DEFAULT_HOST}, this machine only; give the ship's LAN "
-                   "address explicitly to expose the page there)")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    @classmethod
+    def add_arguments(cls, p) -> None:
+        from pathlib import Path
+
+        from ._defaults import DEFAULT_HOST, DEFAULT_PORT
+
+        p.add_argument("analysis", type=Path, help="analysis TOML file (with [criteria])")
+        p.add_argument("--forecast", type=Path, default=None, help="forecast file for the weather windows")
+        p.add_argument("--duration-h", type=float, default=6.0,
+                       help="hours the operation needs, for the weather windows (default 6)")
+        p.add_argument("--spectra", type=Path, default=None,
+                       help="folder of measured spectrum files the page may pick from (nothing outside it is read)")
+        p.add_argument("--port", type=int, default=DEFAULT_PORT, help=f"TCP port (default {DEFAULT_PORT})")
+        p.add_argument("--host", default=DEFAULT_HOST,
+                       help=f"address to bind (default {DEFAULT_HOST}, this machine only; give the ship's LAN "
+                       "address explicitly to expose the page there)")
+        p.add_argument("--quiet", action="store_true", help="no progress bar")
+
+    @classmethod
+    def run(cls, args, progress) -> int:
+        return run(args, progress)
 
 
 def run(args, progress) -> int:

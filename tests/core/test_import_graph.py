@@ -110,3 +110,26 @@ def test_the_registry_does_not_import_the_packages_of_its_components():
     """The registry depends only on the contracts (components, hookspecs), never on criteria, hydrodb, …."""
     allowed = {"components", "errors", "hookspecs", "_suggest"}
     assert set(import_graph().get("registry", {})) <= allowed
+
+
+def test_core_never_imports_a_plugin():
+    """The core depends on no plugin package (plugins depend on the core; DESIGN.md §3).
+
+    Plugins reach the CLI through the ``seakeep_commands`` hook, not through an import in ``cli.py``.
+    """
+    plugins = {p.name for p in (ROOT.parent / "plugins").iterdir() if p.is_dir() and p.name.startswith("seakeep_")}
+    offending = [f"{path.relative_to(ROOT)}:{line} imports {module}"
+                 for path in sorted(ROOT.rglob("*.py")) for module, line in _all_imports(path)
+                 if module.split(".")[0] in plugins]
+    assert not offending, offending
+
+
+def _all_imports(path: Path) -> list[tuple[str, int]]:
+    """(absolute module name, line) of every absolute import in ``path``."""
+    found = []
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            found += [(a.name, node.lineno) for a in node.names]
+        elif isinstance(node, ast.ImportFrom) and not node.level and node.module:
+            found.append((node.module, node.lineno))
+    return found

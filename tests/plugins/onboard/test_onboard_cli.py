@@ -77,7 +77,8 @@ def test_every_seakeep_command_parses_without_the_onboard_extra():
     """A plain `pip install .` has no starlette/uvicorn: building the parser (every `seakeep` command) must not
     import them (CI failed once on exactly this). A fresh interpreter with both imports blocked."""
     code = ("import sys; sys.modules['uvicorn'] = None; sys.modules['starlette'] = None; "
-            "from seakeep_core.cli import _parser; a = _parser().parse_args(['onboard', 'x.toml']); "
+            "from seakeep_core.cli import _parser, _plugin_commands; argv = ['onboard', 'x.toml']; "
+            "a = _parser(_plugin_commands(argv)).parse_args(argv); "
             "print(a.host, a.port)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert out.returncode == 0, out.stderr
