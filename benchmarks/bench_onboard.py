@@ -19,7 +19,8 @@ import time
 
 import httpx
 import numpy as np
-from bench_polar import N_RESPONSES, _best, _problem
+from _timing import best_of
+from bench_polar import N_RESPONSES, _problem
 from seakeep_onboard import OnboardSession, parse_request, running_server
 
 from seakeep_core import prepare_transfer, short_term
@@ -59,7 +60,7 @@ def onboard_case(repeat: int) -> None:
 
         round_trip()  # warm-up: first connection
         ds = session.prepared(sea)
-        t_trip, t_polar, t_svg, t_cells = _best(round_trip, lambda: session.prepared(sea),
+        t_trip, t_polar, t_svg, t_cells = best_of(round_trip, lambda: session.prepared(sea),
                                                 lambda: polar_svg(ds, size=600), cell_by_cell, repeat=repeat)
         size = len(round_trip().content)
     n_cells = headings.size * speeds.size

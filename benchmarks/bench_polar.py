@@ -20,6 +20,7 @@ import time
 
 import numpy as np
 import xarray as xr
+from _timing import best_of
 
 from seakeep_core import SeaState, prepare_transfer, response_moments, short_term, spectrum, spreading
 from seakeep_core.criteria import EventRate, Mpe, Probability, Rms, Significant
@@ -51,16 +52,6 @@ def _problem():
     return transfer, criteria, sea, headings, speeds
 
 
-def _best(*funcs, repeat):
-    best = [np.inf] * len(funcs)
-    for _ in range(repeat):
-        for i, func in enumerate(funcs):
-            start = time.perf_counter()
-            func()
-            best[i] = min(best[i], time.perf_counter() - start)
-    return best
-
-
 def polar_case(repeat: int) -> None:
     transfer, criteria, sea, headings, speeds = _problem()
     t0 = time.perf_counter()
@@ -87,7 +78,7 @@ def polar_case(repeat: int) -> None:
     def kernel_only():
         response_moments(prepared_transfer, sea, ship_heading=psi, speed=speeds, orders=orders)
 
-    t_polar, t_kernel, t_cells = _best(lambda: prepared(sea), kernel_only, cell_by_cell, repeat=repeat)
+    t_polar, t_kernel, t_cells = best_of(lambda: prepared(sea), kernel_only, cell_by_cell, repeat=repeat)
     n_cells = headings.size * speeds.size
     per_cell = t_cells / len(cells)
     print(f"polar case: {headings.size} headings × {speeds.size} speeds × {N_RESPONSES} responses, 1 sea state on "

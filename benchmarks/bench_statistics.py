@@ -15,10 +15,10 @@ Times are the best of ``--repeat`` runs (wall clock, the machine's BLAS threads;
 from __future__ import annotations
 
 import argparse
-import time
 
 import numpy as np
 import xarray as xr
+from _timing import best_of
 
 from seakeep_core import prepare_transfer, response_moments
 
@@ -38,18 +38,6 @@ def _transfer(rng, n_r, omega, heading, speed) -> xr.DataArray:
                                 "speed": speed}, attrs={"g": 9.81, "water_depth": np.inf})
 
 
-def _best(*funcs, repeat):
-    """Best wall-clock time of each function over ``repeat`` rounds, interleaved so that both see the same
-    machine load (the ratio is what matters on a shared machine)."""
-    best = [np.inf] * len(funcs)
-    for _ in range(repeat):
-        for i, func in enumerate(funcs):
-            start = time.perf_counter()
-            func()
-            best[i] = min(best[i], time.perf_counter() - start)
-    return best
-
-
 def batch_case(repeat: int, offset_deg: float) -> None:
     rng = np.random.default_rng(0)
     omega = np.linspace(0.1, 2.5, 100)
@@ -60,7 +48,7 @@ def batch_case(repeat: int, offset_deg: float) -> None:
     psi = grid + np.deg2rad(offset_deg)
     rows = 12 * speed.size * 4 * psi.size
     a, b = rng.random((rows, omega.size * grid.size)), rng.random((omega.size * grid.size, 1000))
-    kernel, matmul = _best(lambda: response_moments(transfer, sea, ship_heading=psi, speed=speed), lambda: a @ b,
+    kernel, matmul = best_of(lambda: response_moments(transfer, sea, ship_heading=psi, speed=speed), lambda: a @ b,
                            repeat=repeat)
     print(f"batch (ship headings {'on' if offset_deg == 0 else 'off'} the RAO grid): kernel {kernel:.3f} s, "
           f"matmul ({rows}×{a.shape[1]})@({b.shape[0]}×{b.shape[1]}) {matmul:.3f} s, ratio {kernel / matmul:.2f}")
@@ -80,7 +68,7 @@ def polar_case(repeat: int) -> None:
     long_ = _SeaState(omega, np.zeros(1), spectrum[:, None])
     prepared = prepare_transfer(transfer)  # onboard: RAOs fixed, a new sea state every update
     for name, sea in (("short-crested, 36 directions", short), ("long-crested", long_)):
-        fresh, cached = _best(lambda sea=sea: response_moments(transfer, sea, ship_heading=psi, speed=speed),
+        fresh, cached = best_of(lambda sea=sea: response_moments(transfer, sea, ship_heading=psi, speed=speed),
                               lambda sea=sea: response_moments(prepared, sea, ship_heading=psi, speed=speed),
                               repeat=repeat)
         print(f"polar ({name}): {1e3 * fresh:.1f} ms from the DataArray, {1e3 * cached:.1f} ms with "
