@@ -12,6 +12,7 @@ from ._model import TuningModel
 from ._parameters import CATEGORIES, PARAMETERS, Parameter, parameter
 from ._predict import predict
 from ._statistic import STATISTICS
+from ._sweep import sweep
 
 __all__ = ["CATEGORIES", "PARAMETERS", "STATISTICS", "Measurement", "Parameter", "TuningModel", "parameter",
-           "predict"]
+           "predict", "sweep"]
