@@ -7,6 +7,8 @@
 * :func:`identify` — one parameter at a time, the value reproducing each measurement and its consistency.
 """
 
+from ._identification import Identification
+from ._identify import identify
 from ._measurement import Measurement
 from ._model import TuningModel
 from ._parameters import CATEGORIES, PARAMETERS, Parameter, parameter
@@ -14,5 +16,5 @@ from ._predict import predict
 from ._statistic import STATISTICS
 from ._sweep import sweep
 
-__all__ = ["CATEGORIES", "PARAMETERS", "STATISTICS", "Measurement", "Parameter", "TuningModel", "parameter",
-           "predict", "sweep"]
+__all__ = ["CATEGORIES", "PARAMETERS", "STATISTICS", "Identification", "Measurement", "Parameter", "TuningModel",
+           "identify", "parameter", "predict", "sweep"]

@@ -37,7 +37,10 @@ class Measurement:
     duration : float
         Record length [s] (default 10 800 s = 3 h).
     name : str
-        A label for reports (default ``"<response> in sea state <i>"`` by the caller).
+        A label for reports (default the response label).
+    condition : str
+        The loading condition the ship was in (a key of the models :func:`identify` gets; default ``""``:
+        the one model). A ``"loading"`` parameter must agree within a condition, a ``"permanent"`` one across.
     """
 
     response: str
@@ -49,9 +52,11 @@ class Measurement:
     std: float | None
     duration: float
     name: str
+    condition: str
 
     def __init__(self, response, sea_state, *, value, ship_heading=None, speed=None, statistic="p90_max",
-                 std=None, duration=DEFAULT_DURATION, ship_heading_deg=None, speed_kn=None, name=""):
+                 std=None, duration=DEFAULT_DURATION, ship_heading_deg=None, speed_kn=None, name="",
+                 condition=""):
         if not isinstance(response, str) or not response:
             raise InputError(f"Measurement: response must be a response label, got {response!r}")
         if sea_state is None or not hasattr(sea_state, "variance"):
@@ -74,7 +79,7 @@ class Measurement:
             raise InputError(f"Measurement {response!r}: duration must be > 0 s, got {duration}")
         self.__attrs_init__(response=response, sea_state=sea_state, ship_heading=float(np.mod(heading, 2 * np.pi)),
                             speed=float(u), statistic=check_statistic(statistic), value=value, std=std,
-                            duration=duration, name=str(name or response))
+                            duration=duration, name=str(name or response), condition=str(condition))
 
 
 def _number(response, key, value) -> float:

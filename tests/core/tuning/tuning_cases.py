@@ -12,7 +12,7 @@ import seakeep_core as sk
 from seakeep_core.tuning import TuningModel
 
 RHO, G = 1025.0, 9.81
-MASS, KXX, A44, F44, GMT = 1.0e6, 4.0, 2.0e6, 1.0e7, 1.5
+MASS, KXX, A44, F44, GMT = 1.0e6, 4.0, 2.0e6, 1.0e6, 1.5
 HELD = ("surge", "sway", "heave", "pitch", "yaw")
 
 
