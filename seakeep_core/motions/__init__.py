@@ -6,7 +6,6 @@ from ._loading import LoadingCondition
 from ._rao import MotionRAO
 from ._solve import solve_motions
 from ._table import MotionRAOTable, solve_motion_table
-from ._tuning import TuningResult, tune_damping
 
 __all__ = ["DampingContext", "DampingModel", "LoadingCondition", "MotionRAO", "MotionRAOTable", "PhysicalChecks",
-           "TuningResult", "solve_motion_table", "solve_motions", "tune_damping"]
+           "solve_motion_table", "solve_motions"]

@@ -7,6 +7,7 @@
 * :func:`identify` — one parameter at a time, the value reproducing each measurement and its consistency.
 """
 
+from ._damping import TuningResult, tune_damping
 from ._identification import Identification
 from ._identify import identify
 from ._measurement import Measurement
@@ -17,4 +18,4 @@ from ._statistic import STATISTICS
 from ._sweep import sweep
 
 __all__ = ["CATEGORIES", "PARAMETERS", "STATISTICS", "Identification", "Measurement", "Parameter", "TuningModel",
-           "identify", "parameter", "predict", "sweep"]
+           "TuningResult", "identify", "parameter", "predict", "sweep", "tune_damping"]

@@ -76,17 +76,15 @@ def _scan(f, grid, n, executor, report, label):
     return np.array(rows)
 
 
-def _roots(f, grid, residual, target, i, xtol, rtol) -> list[float]:
-    """Every root of the residual of measurement ``i`` bracketed on the scan ``grid``."""
+def bracketed_roots(evaluate, grid, scanned, target: float, xtol: float, rtol: float) -> list[float]:
+    """Every root of ``evaluate(v) = target`` bracketed by the values ``scanned`` = evaluate(grid) (Brent)."""
+    r = np.asarray(scanned, dtype=float) - target
     out = []
-    r = residual[:, i]
     for k in range(len(grid) - 1):
-        a, b = r[k], r[k + 1]
-        if a == 0:
+        if r[k] == 0:
             out.append(float(grid[k]))
-        elif a * b < 0:
-            out.append(float(brentq(lambda v: f(v, [i])[0] - target, grid[k], grid[k + 1], xtol=xtol,
-                                    rtol=rtol)))
+        elif r[k] * r[k + 1] < 0:
+            out.append(float(brentq(lambda v: evaluate(v) - target, grid[k], grid[k + 1], xtol=xtol, rtol=rtol)))
     if r[-1] == 0:
         out.append(float(grid[-1]))
     return out
@@ -151,9 +149,10 @@ def identify(model, measurements: Sequence, parameters: Mapping[str, tuple[float
             for v in grid:
                 p.apply(condition_model, v)  # every scanned value valid, before any solve
         f = _predictor(models, measurements, name)
-        residual = _scan(f, grid, len(measurements), executor, report, f"identify {name}") - target
+        scanned = _scan(f, grid, len(measurements), executor, report, f"identify {name}")
         step = xtol if xtol is not None else 1e-10 * (high - low)
-        per_parameter.append([_roots(f, grid, residual, target[i], i, step, rtol) for i in range(len(measurements))])
+        per_parameter.append([bracketed_roots(lambda v, i=i, f=f: f(v, [i])[0], grid, scanned[:, i], target[i],
+                                              step, rtol) for i in range(len(measurements))])
         names.append(p.name)
         ranges.append((low, high))
     return _assemble(names, ranges, per_parameter, measurements, tolerance)
