@@ -12,10 +12,12 @@ from ._identification import Identification
 from ._identify import identify
 from ._measurement import Measurement
 from ._model import TuningModel
+from ._output import plot_sensitivity, plot_sweep, ranking, ranking_by_heading, write_rankings
 from ._parameters import CATEGORIES, PARAMETERS, Parameter, parameter
 from ._predict import predict
 from ._statistic import STATISTICS
 from ._sweep import sweep
 
 __all__ = ["CATEGORIES", "PARAMETERS", "STATISTICS", "Identification", "Measurement", "Parameter", "TuningModel",
-           "TuningResult", "identify", "parameter", "predict", "sweep", "tune_damping"]
+           "TuningResult", "identify", "parameter", "plot_sensitivity", "plot_sweep", "predict", "ranking",
+           "ranking_by_heading", "sweep", "tune_damping", "write_rankings"]

@@ -65,6 +65,8 @@ class TuningModel:
     linearise_in: Any = None
     speed: float | None = None
     water_depth: float | None = None
+    #: databases prepared for solving, shared by the models evolved from this one (see :meth:`prepared`)
+    _cache: dict = attrs.field(factory=dict, eq=False, repr=False, alias="cache")
 
     def evolve(self, **changes) -> TuningModel:
         """A copy with some fields replaced."""
@@ -78,6 +80,30 @@ class TuningModel:
     def database(self):
         """The database at the model's water depth (as is when ``water_depth`` is not set)."""
         return self.hydrodb if self.water_depth is None else self.hydrodb.interp(water_depth=self.water_depth)
+
+    def prepared(self, speeds):
+        """The database as every solve of this model family needs it, computed once and shared.
+
+        At the model's water depth and the loading's draft, headings expanded to 0–2π by symmetry and, for a
+        zero-speed database, the forward-speed corrections at ``speeds`` [m/s] (``speed_method``) — exactly
+        what :func:`~seakeep_core.solve_motions` would do on each call, so results are unchanged.
+        """
+        from ..motions._coefficients import database_at_speeds
+
+        speeds = np.asarray(speeds, dtype=float)
+        key = (id(self.hydrodb), self.water_depth, self.loading.draft, tuple(speeds.tolist()),
+               self.solve_options.get("speed_method", "stf"))
+        hit = self._cache.get(key)
+        if hit is not None and hit[0] is self.hydrodb:
+            return hit[1]
+        db = self.database()
+        if self.loading.draft is not None:
+            db = db.interp(draft=self.loading.draft)
+        if db.dataset["heading"].values.max() <= np.pi + 1e-9:
+            db = db.expand_headings()
+        db = database_at_speeds(db, speeds, self.solve_options.get("speed_method", "stf"))
+        self._cache[key] = (self.hydrodb, db)
+        return db
 
     def value(self, name) -> float:
         """The current value of parameter ``name`` [SI] (see :data:`PARAMETERS`)."""
@@ -135,7 +161,8 @@ class TuningModel:
         options = dict(self.solve_options)
         if not self.amplitude_dependent:
             sea = None
-        return solve_motions(self.database(), self.loading, damping=self.damping, speeds=speeds,
+        speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
+        return solve_motions(self.prepared(speeds), self.loading, damping=self.damping, speeds=speeds,
                              headings=self.headings, sea_state=sea, **options)
 
     @classmethod

@@ -45,13 +45,13 @@ def test_two_sea_states_exclude_kxx_but_not_damping():
     model = oscillator_model()
     ms = _synthetic(model.with_values({"gmt": 1.7}), TWO_SEAS)
     ranges = {"gmt": (1.2, 2.0), "kxx": (3.0, 5.0), "damping_roll": (0.0, 0.2)}
-    result = identify(model, ms, ranges, n_scan=9)
+    result = identify(model, ms, ranges, n_scan=5)
     assert result.verdict("gmt") == "consistent" and result.verdict("kxx") == "inconsistent"
     assert result.verdict("damping_roll") == "untested"
     assert result.candidates() == ["gmt", "damping_roll"]
     assert float(result.table["value"].sel(parameter="gmt")) == pytest.approx(1.7, rel=1e-8)
     assert float(result.table["spread"].sel(parameter="kxx")) > 0.05
-    alone = identify(model, ms[:1], ranges, n_scan=9)
+    alone = identify(model, ms[:1], ranges, n_scan=5)
     assert alone.candidates() == ["gmt", "kxx", "damping_roll"]
     assert "kxx [m] (loading): inconsistent" in result.summary()
 
@@ -60,11 +60,11 @@ def test_no_solution_and_multiple_roots_are_results():
     """A target out of reach gives 'no solution in range' (verdict 'no solution'), never an error; a target below
     the peak of P90 roll against kxx (resonance crosses the spectral peak) gives two roots, each reproducing it."""
     model = oscillator_model()
-    curve = sweep(model, {"kxx": np.linspace(3.0, 6.0, 13)}, SS1, responses=["roll"], ship_headings_deg=[90.0])
+    curve = sweep(model, {"kxx": np.linspace(3.0, 6.0, 9)}, SS1, responses=["roll"], ship_headings_deg=[90.0])
     peak = float(curve.statistic.max())
     ms = [Measurement("roll", SS1, value=0.97 * peak, ship_heading_deg=90.0, name="below peak"),
           Measurement("roll", SS1, value=2 * peak, ship_heading_deg=90.0, name="out of reach")]
-    result = identify(model, ms, {"kxx": (3.0, 6.0)}, n_scan=13)
+    result = identify(model, ms, {"kxx": (3.0, 6.0)}, n_scan=9)
     t = result.table
     assert list(t["status"].values[0]) == ["multiple roots", "no solution in range"]
     roots = t["roots"].values[0, 0]

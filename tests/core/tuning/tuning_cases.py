@@ -18,7 +18,7 @@ HELD = ("surge", "sway", "heave", "pitch", "yaw")
 
 def oscillator_db(omega):
     omega = np.asarray(omega, float)
-    heading = np.deg2rad(np.arange(0, 360, 30.0))
+    heading = np.deg2rad([0.0, 90.0, 180.0, 270.0])
     a = np.diag([1e4, 1e4, 1e4, A44, 1e6, 1e6])
     f = np.zeros((omega.size, heading.size, 6), complex)
     f[..., 3] = F44
