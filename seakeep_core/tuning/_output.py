@@ -22,7 +22,7 @@ def _slug(text: str) -> str:
 
 
 def _fmt(x: float) -> str:
-    return f"{x:.6g}"
+    return f"{x + 0.0:.6g}"  # + 0.0: no "-0"
 
 
 def ranking(result: xr.Dataset, response: str) -> list[dict]:
@@ -85,6 +85,8 @@ def write_rankings(result: xr.Dataset, folder) -> list[Path]:
 def _elasticity(result: xr.Dataset, indicator: str) -> np.ndarray:
     """|indicator| / V₀, signed at the case of largest magnitude over sea states and headings (parameter, response)."""
     values = (result[indicator] / result["base"].where(result["base"] > 0)).values  # (p, s, r, h)
+    if indicator == "theta":  # θ = Var0·dV/dVar says nothing about a parameter whose base value is 0
+        values[result["base_value"].values == 0] = np.nan
     values = np.moveaxis(values, 2, 1).reshape(values.shape[0], values.shape[2], -1)
     magnitude = np.nan_to_num(np.abs(values), nan=-1.0)
     pick = np.argmax(magnitude, axis=-1)
@@ -102,13 +104,13 @@ def plot_sensitivity(result: xr.Dataset, path, *, indicator: str = "theta", titl
     grid = _elasticity(result, indicator)
     params, responses = list(result.parameter.values), list(result.response.values)
     fig, ax = plt.subplots(figsize=(1.6 + 1.3 * len(responses), 1.2 + 0.45 * len(params)), layout="constrained")
-    limit = max(float(np.nanmax(np.abs(grid))), 1e-12)
+    limit = max(float(np.nanmax(np.abs(grid), initial=0.0)), 1e-12)
     cmap = "RdBu_r" if indicator == "theta" else "viridis"
     image = ax.imshow(grid, cmap=cmap, vmin=-limit if indicator == "theta" else 0, vmax=limit, aspect="auto")
     for (i, j), v in np.ndenumerate(grid):
-        if np.isfinite(v):
-            ax.text(j, i, f"{v:.2g}", ha="center", va="center", fontsize=8,
-                    color="white" if abs(v) > 0.6 * limit else "black")
+        text = f"{v + 0.0:.2g}" if np.isfinite(v) else "Var₀ = 0" if indicator == "theta" else "V₀ = 0"
+        ax.text(j, i, text, ha="center", va="center", fontsize=8,
+                color="white" if np.isfinite(v) and abs(v) > 0.6 * limit else "black")
     ax.set_xticks(range(len(responses)), responses, rotation=30, ha="right")
     ax.set_yticks(range(len(params)), [f"{p} ({c})" for p, c in zip(params, result.category.values, strict=True)])
     ax.set_xlabel("response (location)")
@@ -148,7 +150,9 @@ def plot_sweep(result: xr.Dataset, path, *, sea_state=None, ship_heading_deg=Non
             y = c.statistic.sel(response=r).values / base if base > 0 else np.full(x.shape, np.nan)
             ax.plot(x[ok], y[ok], marker="o", ms=3, label=str(r))
         ax.axvline(float(c.base_value), color="0.5", ls=":", lw=1, label="base value")
-        ax.set_xlabel(f"{p} [{c.parameter_units.values}]")
+        unit = str(c.parameter_units.values)
+        ax.set_xlabel(f"{p} [{'-' if unit == '1' else unit}]")
+        ax.ticklabel_format(axis="y", useOffset=False)
         ax.set_ylabel("V / V₀ [-]")
         ax.set_title(f"{p} ({c.category.values})", fontsize=10)
         ax.grid(alpha=0.3)

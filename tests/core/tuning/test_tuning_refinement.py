@@ -64,3 +64,7 @@ def test_prepared_database_changes_nothing(monohull):
     assert tuned.prepared([0.0, 5.144]) is monohull.prepared([0.0, 5.144])  # shared by the family
     via = monohull.solve(speeds=[0.0, 5.144])
     assert np.allclose(via.data.values, direct.data.values, rtol=1e-12, atol=1e-12 * np.abs(direct.data.values).max())
+    alone = monohull.solve(speeds=[5.144])
+    direct = sk.solve_motions(monohull.hydrodb, monohull.loading, damping=monohull.damping, speeds=[5.144],
+                              headings=monohull.headings, **monohull.solve_options)
+    assert np.allclose(alone.data.values, direct.data.values, rtol=1e-12, atol=1e-12 * np.abs(direct.data.values).max())

@@ -127,3 +127,28 @@ def test_sweep_bad_input():
         sweep(model, {"kxx": [4.0]}, sea, responses=["roll"], relative_step=0.0)
     with pytest.raises(sk.InputError, match="needs responses"):
         sweep(model, {"kxx": [4.0]}, sea)
+
+
+def test_ranking_tables_and_figures(tmp_path):
+    """Seed 002 Tables 3–4 as CSV: unit-named columns in report units (rad → deg), rows ranked by Diff; the heat
+    map and sweep-curve PNGs are drawn (non-blank)."""
+    import matplotlib.image as mpimg
+
+    from seakeep_core.tuning import plot_sensitivity, plot_sweep, write_rankings
+
+    result = sweep(oscillator_model(), {"kxx": [3.8, 4.2], "gmt": [1.4, 1.6], "damping_heave": [0.0, 0.1]},
+                   [roll_sea(), roll_sea(2.0, 11.0)], responses=["roll"], ship_headings_deg=[60.0, 90.0])
+    files = write_rankings(result, tmp_path)
+    assert [f.name for f in files] == ["ranking_roll.csv", "ranking_roll_by_heading.csv"]
+    lines = files[0].read_text().splitlines()
+    assert lines[0] == "rank,parameter,category,diff_max_deg,theta_deg,sea_state,ship_heading_deg"
+    diffs = [float(line.split(",")[3]) for line in lines[1:]]
+    assert diffs == sorted(diffs, reverse=True) and lines[-1].split(",")[1] == "damping_heave"
+    assert diffs[0] == pytest.approx(np.rad2deg(float(result["diff"].max())), rel=1e-5)
+    by_heading = files[1].read_text().splitlines()
+    assert len(by_heading) == 1 + 2 * 3 and by_heading[1].startswith("60,1,")
+    for png in (plot_sensitivity(result, tmp_path / "s.png"), plot_sweep(result, tmp_path / "c.png")):
+        image = mpimg.imread(png)
+        assert image.shape[0] > 250 and np.std(image) > 0.01
+    with pytest.raises(sk.InputError, match="indicator must be"):
+        plot_sensitivity(result, tmp_path / "x.png", indicator="rank")
