@@ -81,6 +81,11 @@ class TuningModel:
         """The database at the model's water depth (as is when ``water_depth`` is not set)."""
         return self.hydrodb if self.water_depth is None else self.hydrodb.interp(water_depth=self.water_depth)
 
+    def hydrostatics(self):
+        """The database at the water depth and the loading's draft: what GM and the mass checks are read from."""
+        db = self.database()
+        return db if self.loading.draft is None else db.interp(draft=self.loading.draft)
+
     def prepared(self, speeds):
         """The database as every solve of this model family needs it, computed once and shared.
 
@@ -123,7 +128,7 @@ class TuningModel:
     def check(self) -> None:
         """Refuse a model that cannot be solved: mass matrix not positive definite, GM ≤ 0 with the DOF free."""
         held = tuple(self.solve_options.get("restrained", ()))
-        db = self.database()
+        db = self.hydrostatics()
         mass = self.loading.mass_matrix(db.reference_point, db.rho)
         eig = np.linalg.eigvalsh(mass)
         if not np.all(np.isfinite(eig)) or eig.min() <= 0:

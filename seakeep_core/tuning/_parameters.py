@@ -130,7 +130,7 @@ def _radius(axis: int):
 
 def _gm(key: str, axis: int):
     def get(model):
-        return model.loading.metacentric_heights(model.database(), unchecked=DOFS)[axis] + \
+        return model.loading.metacentric_heights(model.hydrostatics(), unchecked=DOFS)[axis] + \
             getattr(model.loading, f"free_surface_{key}")
 
     def set_(model, value):
@@ -239,8 +239,9 @@ def _depth_set(model, value):
 
 
 def _build() -> dict[str, Parameter]:
-    out = [Parameter("mass", "loading", "kg", "ship mass; radii of gyration kept (inertia scales), GM derived from "
-                     "the database follows ∇ = m/ρ, a given GM is kept", 1.0, "mass", get=_mass_get, set=_mass_set)]
+    out = [Parameter("mass", "loading", "kg", "ship mass; radii of gyration kept (inertia scales); GM kept (given, or "
+                     "the database's KM − KG), so C44 = ρg∇·GMT scales with ∇ = m/ρ", 1.0, "mass", get=_mass_get,
+                     set=_mass_set)]
     for axis, name in enumerate(("xcg", "ycg", "zcg")):
         note = " (a given GMT/GML moves with it: GM = KM − KG; a derived one follows the database)" \
             if name == "zcg" else " (inertia coupling only: the ship is not re-trimmed or heeled)"

@@ -118,3 +118,23 @@ def test_measurement_bad_input(oscillator):
         predict(oscillator, [Measurement("acc_z@tip", sea, value=1.0)])
     m = Measurement("roll", sea, value=1.0, ship_heading_deg=450.0)
     assert m.ship_heading == pytest.approx(np.pi / 2)
+
+
+def test_derived_gm_follows_kg_and_not_the_mass():
+    """With GM derived from the database ('hydrostatics_gravity' = 'excluded': KM = z_ref + C44/(ρg∇_db)), a zcg
+    shift of +0.1 m lowers GMT by 0.1 m exactly, a 10 % heavier ship keeps GMT (KM from the database's ∇) and its
+    roll restoring ρg∇·GMT grows by 10 %."""
+    from tuning_cases import MASS, RHO, oscillator_db
+
+    db = oscillator_db(roll_sea().omega)
+    ds = db.dataset.copy()
+    ds["hydrostatic_stiffness"].values[3, 3] = RHO * 9.81 * (MASS / RHO) * GMT  # KM = GMT with KG = 0
+    ds.attrs["hydrostatics_gravity"] = "excluded"
+    model = oscillator_model().evolve(hydrodb=sk.HydroDB(ds), loading=sk.LoadingCondition(
+        mass=MASS, cog=(0, 0, 0), radii_of_gyration=(KXX, 10.0, 10.0), gml=100.0))
+    assert model.value("gmt") == pytest.approx(GMT, rel=1e-12)
+    assert model.with_values({"zcg": 0.1}).value("gmt") == pytest.approx(GMT - 0.1, rel=1e-12)
+    heavier = model.with_values({"mass": 1.1 * MASS})
+    assert heavier.value("gmt") == pytest.approx(GMT, rel=1e-12)
+    c44 = heavier.loading.restoring_matrix(heavier.hydrostatics(), unchecked=("pitch",))[3, 3]
+    assert c44 == pytest.approx(1.1 * RHO * 9.81 * (MASS / RHO) * GMT, rel=1e-12)
