@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from tuning_cases import GMT, KXX, MASS, analytic_roll_m0, oscillator_model, roll_sea
 
 import seakeep_core as sk
@@ -138,3 +140,22 @@ def test_derived_gm_follows_kg_and_not_the_mass():
     assert heavier.value("gmt") == pytest.approx(GMT, rel=1e-12)
     c44 = heavier.loading.restoring_matrix(heavier.hydrostatics(), unchecked=("pitch",))[3, 3]
     assert c44 == pytest.approx(1.1 * RHO * 9.81 * (MASS / RHO) * GMT, rel=1e-12)
+
+
+_SHARED = []
+
+
+@settings(max_examples=25, deadline=None)
+@given(name=st.sampled_from(["kxx", "kyy", "kzz", "gmt", "gml", "xcg", "ycg", "damping_roll", "damping_pitch"]),
+       fraction=st.floats(0.05, 0.95))
+def test_apply_then_value_round_trips(name, fraction):
+    """Invariant: for any valid value, ``with_values({p: v}).value(p) == v`` (to 1e-12) and the base model is
+    unchanged (immutability)."""
+    _SHARED[:] = _SHARED or [oscillator_model()]  # models are immutable: one serves every example
+    model = _SHARED[0]
+    low, high = {"gmt": (0.1, 5.0), "gml": (10.0, 200.0), "xcg": (-5.0, 5.0), "ycg": (-2.0, 2.0),
+                 "damping_roll": (0.0, 0.9), "damping_pitch": (0.0, 0.9)}.get(name, (1.0, 20.0))
+    value = low + fraction * (high - low)
+    before = model.value(name)
+    assert model.with_values({name: value}).value(name) == pytest.approx(value, rel=1e-12, abs=1e-12)
+    assert model.value(name) == before
