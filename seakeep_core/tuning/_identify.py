@@ -129,6 +129,8 @@ def identify(model, measurements: Sequence, parameters: Mapping[str, tuple[float
         Empty or invalid measurements, unknown responses or parameters, a range with a value the model
         cannot take (GMT ≤ 0, radius ≤ 0, … — naming it), or n_scan < 2.
     """
+    if isinstance(model, Mapping) and not model:
+        raise InputError("identify needs a TuningModel or a non-empty {condition: TuningModel} dict")
     measurements = check_measurements(next(iter(model.values())) if isinstance(model, Mapping) else model,
                                       measurements)
     models = _models(model, measurements)

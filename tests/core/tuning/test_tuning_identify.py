@@ -109,3 +109,5 @@ def test_identify_bad_input():
         identify(model, ms, {"gm": (1.0, 2.0)})
     with pytest.raises(sk.InputError, match="needs parameters"):
         identify(model, ms, {})
+    with pytest.raises(sk.InputError, match="non-empty"):
+        identify({}, ms, {"gmt": (1.0, 2.0)})
