@@ -36,11 +36,13 @@ def physical_checks(checker: Checker, table: dict) -> PhysicalChecks:
         raise AnalysisFileError(f"{checker.file}: [checks]: {exc}") from None
 
 
-def enforce(checker: Checker, checks: PhysicalChecks, loading, given: dict, hydrodb) -> None:
-    """Raise :class:`AnalysisFileError` listing every failed check, in the analysis file's keys."""
+def enforce(checker: Checker, checks: PhysicalChecks, loading, given: dict, hydrodb, held=()) -> None:
+    """Raise :class:`AnalysisFileError` listing every failed check, in the analysis file's keys.
+
+    ``held`` names the DOFs ``[motions] restrained`` holds (no natural-period check for them)."""
     db = hydrodb.interp(draft=loading.draft) if loading.draft is not None else hydrodb
     try:
-        found = checks.findings(loading, db)
+        found = checks.findings(loading, db, held=tuple(held))
     except SeakeepError as exc:
         raise AnalysisFileError(f"{checker.file}: [loading]: {exc}") from None
     if not found:

@@ -88,7 +88,11 @@ def _limiting_hs(analysis, result, out):
     sea = result.motions.info.get("sea_state")
     limiting.attrs["limiting_hs_method"] = ("linear shortcut (RAOs linearised once" +
                                             (f", in sea state {sea})" if sea else ")"))
-    if any(m.amplitude_dependent for m in analysis.damping):  # the RAO depends on Hs: solve for it
+    skp = {r.key for r in analysis.skpfits} & set(labels)
+    if any(m.amplitude_dependent for m in analysis.damping) and (analysis.restraints or skp):
+        why = "restraints" if analysis.restraints else f"SKP-fitted responses ({', '.join(sorted(skp))})"
+        limiting.attrs["limiting_hs_method"] += f"; the self-consistent limit does not take {why}"
+    elif any(m.amplitude_dependent for m in analysis.damping):  # the RAO depends on Hs: solve for it
         from ..criteria import limiting_hs_consistent
 
         write_table(limiting, out / "limiting_hs_linear_shortcut.csv")

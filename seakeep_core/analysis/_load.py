@@ -17,7 +17,9 @@ from ..registry import Registry, default_registry
 from ._checks import enforce as enforce_checks
 from ._checks import physical_checks
 from ._fields import Checker
+from ._longterm import check_longterm_table
 from ._schema import ANALYSIS
+from ._skpfit import build_skpfit, check_speeds
 
 
 @attrs.frozen(eq=False)
@@ -46,6 +48,12 @@ class Analysis:
     checks: Any = None  # PhysicalChecks for solve_motions (those the [checks] table allows are off)
     refine: bool = True
     polar: dict | None = None
+    #: keyword arguments of solve_motions for restraints (restrained, external_stiffness/damping/point)
+    restraints: dict = attrs.field(factory=dict)
+    #: the validated [longterm] table (with its ScatterDiagram), or None
+    longterm: dict | None = None
+    #: responses from [[skpfit]] tables (SkpResponse), also in ``responses``
+    skpfits: tuple = ()
 
 
 def edge_units(params: dict) -> dict:
@@ -134,12 +142,17 @@ def load_analysis(path, *, registry: Registry | None = None) -> Analysis:
                     for i, t in enumerate(_tables(checker, doc["damping"], "damping")))
     responses = tuple(build_component(checker, "response", "kind", t, f"response[{i}]", registry)
                       for i, t in enumerate(_tables(checker, doc["response"], "response")))
+    speeds = _speeds(checker, motions)
+    skpfits = tuple(build_skpfit(checker, t, f"skpfit[{i}]") for i, t in enumerate(doc["skpfit"] or []))
+    for i, fit in enumerate(skpfits):
+        check_speeds(checker, fit, speeds, f"skpfit[{i}]")
+    responses = responses + skpfits
     labels = [r.key for r in responses]
     if len(set(labels)) != len(labels):
         dup = next(lab for lab in labels if labels.count(lab) > 1)
-        raise AnalysisFileError(f"{path}: two [[response]] tables have the label {dup!r}; labels must be unique")
-
-    speeds = _speeds(checker, motions)
+        raise AnalysisFileError(f"{path}: two [[response]]/[[skpfit]] tables have the label {dup!r}; labels must "
+                                "be unique")
+    restraints = _restraints(checker, motions)
     headings = None if motions["headings_deg"] is None else np.deg2rad(np.asarray(motions["headings_deg"], float))
     omegas = None
     if motions["omega"] is not None:
@@ -168,6 +181,7 @@ def load_analysis(path, *, registry: Registry | None = None) -> Analysis:
     from ..decision._analysis import check_polar_table
 
     polar = check_polar_table(path, doc["polar"], sea_states, criteria)
+    longterm = check_longterm_table(checker, doc["longterm"], responses, ship_headings, speeds, doc["operability"])
 
     try:
         hydrodb = open_hydrodb(vessel["hydrodb"], vessel["engine"], registry=registry, **vessel["engine_options"])
@@ -178,7 +192,7 @@ def load_analysis(path, *, registry: Registry | None = None) -> Analysis:
     except SeakeepError as exc:
         raise AnalysisFileError(f"{path}: [loading]: {exc}") from None
     checks = physical_checks(checker, doc["checks"] or checker.table({}, ANALYSIS["checks"].schema, "checks"))
-    enforce_checks(checker, checks, loading, loading_t, hydrodb)
+    enforce_checks(checker, checks, loading, loading_t, hydrodb, held=restraints.get("restrained", ()))
     return Analysis(file=path, title=doc["title"], vessel_name=vessel["name"], hydrodb=hydrodb, loading=loading,
                     damping=damping, speeds=speeds, headings=headings, omegas=omegas,
                     speed_method=motions["speed_method"], linearise_in=motions["linearise_in"],
@@ -186,7 +200,8 @@ def load_analysis(path, *, registry: Registry | None = None) -> Analysis:
                     else float(np.deg2rad(motions["roll_amplitude_deg"])),
                     responses=responses, sea_states=sea_states, ship_headings=ship_headings,
                     duration=float(stats["duration_s"]), criteria=criteria, operability=doc["operability"],
-                    output=output, checks=checks, refine=bool(motions["refine"]), polar=polar)
+                    output=output, checks=checks, refine=bool(motions["refine"]), polar=polar,
+                    restraints=restraints, longterm=longterm, skpfits=skpfits)
 
 
 def _tables(checker: Checker, value, key: str) -> list:
@@ -197,6 +212,59 @@ def _tables(checker: Checker, value, key: str) -> list:
     if not isinstance(value, list) or not all(isinstance(v, dict) for v in value):
         raise checker.fail(key, value, f"one or more [[{key}]] tables")
     return value
+
+
+def _restraints(checker: Checker, motions: dict) -> dict:
+    """``restrained``, ``external_stiffness``/``external_damping`` (6×6 or per-DOF tables) and ``external_point``."""
+    from ..conventions import DOFS
+    from ..motions._restraints import make_restraints
+
+    held = motions["restrained"] or []
+    for i, name in enumerate(held):
+        if name not in DOFS:
+            raise checker.fail(f"motions.restrained[{i}]", name, f"a degree of freedom ({', '.join(DOFS)})"
+                               f"{did_you_mean(name, DOFS)}")
+    out = {}
+    if held:
+        out["restrained"] = tuple(held)
+    for key in ("external_stiffness", "external_damping"):
+        if motions[key] is not None:
+            out[key] = _matrix(checker, motions[key], f"motions.{key}")
+    if motions["external_point"] is not None:
+        if "external_stiffness" not in out and "external_damping" not in out:
+            raise AnalysisFileError(f"{checker.file}: 'motions.external_point' is given without "
+                                    "'motions.external_stiffness' or 'motions.external_damping'")
+        out["external_point"] = tuple(float(v) for v in motions["external_point"])
+    try:
+        make_restraints(**out, reference_point=np.zeros(3))
+    except SeakeepError as exc:
+        raise AnalysisFileError(f"{checker.file}: [motions]: {exc}") from None
+    return out
+
+
+def _matrix(checker: Checker, value, key: str) -> np.ndarray:
+    """A 6×6 SI matrix from a list of 6 rows or a table of diagonal terms by DOF name."""
+    from ..conventions import DOFS
+
+    if isinstance(value, dict):
+        m = np.zeros((6, 6))
+        for name, v in value.items():
+            if name not in DOFS:
+                raise AnalysisFileError(f"{checker.file}: unknown key '{key}.{name}'{did_you_mean(name, DOFS)}; "
+                                        f"expected degrees of freedom: {', '.join(DOFS)}")
+            m[DOFS.index(name), DOFS.index(name)] = _finite(checker, v, f"{key}.{name}")
+        return m
+    if not (isinstance(value, list) and len(value) == 6 and all(isinstance(r, list) and len(r) == 6 for r in value)):
+        raise checker.fail(key, value, "a 6×6 matrix (6 rows of 6 numbers, SI, DOFs surge … yaw) or a table of "
+                                       "diagonal terms such as { surge = 1e5, roll = 2e8 }")
+    return np.array([[_finite(checker, v, f"{key}[{i}][{j}]") for j, v in enumerate(row)]
+                     for i, row in enumerate(value)])
+
+
+def _finite(checker: Checker, value, key: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float) or not np.isfinite(value):
+        raise checker.fail(key, value, "a finite number (SI)")
+    return float(value)
 
 
 def _speeds(checker: Checker, motions: dict) -> np.ndarray:

@@ -101,6 +101,10 @@ def _steps(analysis):
         from ._criteria import criteria_steps
 
         steps.extend(criteria_steps(analysis))
+    if analysis.longterm is not None:
+        from ._longterm import longterm_step
+
+        steps.append(("long-term extremes", longterm_step))
     if analysis.polar is not None:
         from ..decision._analysis import polar_step
 
@@ -117,7 +121,7 @@ def _motions(analysis, result, out):
                                    speeds=analysis.speeds, headings=analysis.headings, omegas=analysis.omegas,
                                    sea_state=sea, roll_amplitude=analysis.roll_amplitude,
                                    speed_method=analysis.speed_method, checks=analysis.checks,
-                                   refine=analysis.refine)
+                                   refine=analysis.refine, **analysis.restraints)
 
 
 def _motion_outputs(analysis, result, out):
@@ -171,6 +175,16 @@ def _summary(analysis, result, out):
              f"GML = {gml:.4g} m",
              "  natural periods: " + ", ".join(f"{k} {v:.3g} s" for k, v in m.natural_periods.items()),
              f"damping models: {', '.join(m.info.get('damping_models', [])) or 'radiation only'}"]
+    if analysis.restraints.get("restrained"):
+        lines.append(f"  restrained (held) degrees of freedom: {', '.join(analysis.restraints['restrained'])}")
+    for key in ("external_stiffness", "external_damping"):
+        if key in analysis.restraints:
+            lines.append(f"  {key.replace('_', ' ')} (6×6, SI) about "
+                         f"{analysis.restraints.get('external_point', 'the database reference point')}")
+    if analysis.skpfits:
+        lines.append("  SKP curve fits (amplitudes only): " + ", ".join(
+            f"{f.label} ({f.form}, {len(f.fits)} fits, worst goodness of fit "
+            f"{max(x.goodness_of_fit for x in f.fits):.3g})" for f in analysis.skpfits))
     if "roll_std" in m.info:
         lines.append(f"  roll damping linearised in sea state {m.info['sea_state']} "
                      f"({m.info['iterations']} iterations)")

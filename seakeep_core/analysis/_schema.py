@@ -40,6 +40,12 @@ MOTIONS = {
     "linearise_in": F("string", help="name of the [[sea_state]] for stochastic linearisation of roll damping"),
     "roll_amplitude_deg": F("number", **POSITIVE, help="roll amplitude for damping linearisation, deg"),
     "refine": F("bool", default=True, help="refine the database's frequency grid around resonances"),
+    "restrained": F("strings", help="degrees of freedom held (their RAO is zero), e.g. [\"surge\"]"),
+    "external_stiffness": F("any", help="6×6 matrix or per-DOF table, SI: N/m (surge, sway, heave), N·m/rad "
+                                        "(roll, pitch, yaw), about external_point"),
+    "external_damping": F("any", help="6×6 matrix or per-DOF table, SI: N·s/m, N·m·s/rad, about external_point"),
+    "external_point": F("numbers", length=3, help="point [x, y, z] in m the external matrices refer to "
+                                                  "(default the database reference point)"),
 }
 COMPONENT = {
     "name": F("string", required=True, help="spectrum name, e.g. 'jonswap'"),
@@ -91,6 +97,32 @@ POLAR = {
     "ship_length": F("number", **POSITIVE, help="ship length in m for the IMO MSC.1/Circ.1228 zones"),
     "roll_period_s": F("number", **POSITIVE, help="natural roll period in s (default: from the motions)"),
 }
+LONGTERM = {
+    "responses": F("strings", help="labels of [[response]] or [[skpfit]] tables (default: all amplitude responses)"),
+    "years": F("numbers", default=[1.0, 20.0, 100.0], help="exposures (return periods) in years, each > 0"),
+    "scatter": F("string", help="built-in sea area name (default: the [operability] one)"),
+    "scatter_file": F("path", help="scatter diagram CSV file"),
+    "spectrum": F("string", default="issc", help="spectrum of each scatter cell"),
+    "method": F("string", default="rayleigh", choices=("rayleigh", "rice"), help="short-term distribution of maxima"),
+    "heading_weights": F("numbers", minimum=0.0,
+                         help="time fraction of each [statistics] ship heading (summed out; default: per heading)"),
+    "speed_weights": F("numbers", minimum=0.0, help="time fraction of each speed (summed out; default: per speed)"),
+    "spectrum_coverage": F("number", default=0.99, exclusive_minimum=0.0, maximum=1.0,
+                           help="fraction of the scatter's wave variance (Hs²-weighted) the RAO frequencies must hold"),
+}
+SKPFIT = {
+    "label": F("string", required=True, help="response label for statistics and criteria"),
+    "file": F("path", required=True, help="CSV of measured points: heading_deg, speed_kn, omega_e_rad_per_s or "
+                                          "omega_rad_per_s, amplitude_<unit> (docs/analysis-file.md)"),
+    "form": F("string", required=True, choices=("heave", "pitch", "roll", "relative_motion", "acceleration"),
+              help="SKP Table 6.1 form the fit is made in"),
+    "length": F("number", required=True, **POSITIVE, help="ship length L in m of x = ωe √(L/g)"),
+    "branch": F("string", choices=("low", "middle", "high"),
+                help="following-seas wave-frequency root of encounter-frequency points (pitch and roll forms)"),
+    "end_x": F("numbers", length=2, minimum=0.0, help="x = ωe √(L/g) of the end values added below and above the "
+                                                     "points (default: the first and last points are the end values)"),
+    "end_values": F("numbers", length=2, help="end values at end_x (default: SKP Table 6.1)"),
+}
 OUTPUT = {
     "plots": F("bool", default=True, help="write PNG figures"),
     "netcdf": F("bool", default=True, help="write netCDF tables"),
@@ -108,6 +140,8 @@ ANALYSIS = {
     "criteria": F("table", schema=CRITERIA),
     "operability": F("table", schema=OPERABILITY),
     "polar": F("table", schema=POLAR, help="polar diagrams (docs/decision.md)"),
+    "longterm": F("table", schema=LONGTERM, help="long-term extremes over a scatter diagram (docs/longterm.md)"),
+    "skpfit": F("tables", schema=SKPFIT, help="[[skpfit]] tables: SKP curve fits of measured points as responses"),
     "output": F("table", schema=OUTPUT),
     "checks": F("table", schema=CHECKS, help="physical consistency checks of [loading] against the database"),
 }

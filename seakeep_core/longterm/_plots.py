@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .._columns import report_units
 from ..conventions import KNOT
 from ..errors import InputError
 from ._distribution import YEAR, LongTermDistribution
@@ -28,6 +29,8 @@ def _label(dist: LongTermDistribution, g: int) -> str:
 
 def plot_long_term(dist: LongTermDistribution, path, *, years=(1.0, 20.0, 100.0), title: str | None = None) -> Path:
     """Long-term probability of exceedance per cycle against response level, one panel per response.
+
+    Levels are drawn in report units (rad → deg, m/s² → g, as the run's tables and figures).
 
     Parameters
     ----------
@@ -65,16 +68,17 @@ def plot_long_term(dist: LongTermDistribution, path, *, years=(1.0, 20.0, 100.0)
         levels = np.linspace(0.0, top if top > 0 else 1.0, 200)
         q = dist.exceedance_probability(levels).values.reshape(n_r, n_g, levels.size)[r]
         groups = range(n_g) if n_g <= MAX_CURVES else [int(np.argmax(extremes[r, :, -1]))]
+        scale, unit = report_units(dist.units[r])
         for g in [g for g in groups if extremes[r, g, -1] > 1e-6 * extremes[r, :, -1].max()]:  # unexcited: no curve
-            line, = ax.semilogy(levels, np.where(q[g] > 0, q[g], np.nan), label=_label(dist, g))
+            line, = ax.semilogy(scale * levels, np.where(q[g] > 0, q[g], np.nan), label=_label(dist, g))
             with np.errstate(divide="ignore"):
                 q_n = 1.0 / (total[r, g] * years * YEAR)
-            ax.plot(extremes[r, g], q_n, "o", color=line.get_color(), ms=4)
+            ax.plot(scale * extremes[r, g], q_n, "o", color=line.get_color(), ms=4)
         for y, qn in zip(years, 1.0 / (total[r].max() * years * YEAR), strict=True):
             ax.axhline(qn, color="0.6", lw=0.6, ls=":")
             ax.annotate(f"{y:g} y", (0.98, qn), xycoords=("axes fraction", "data"), fontsize=7, color="0.35",
                         va="bottom", ha="right")
-        unit = dist.units[r] or "-"
+        unit = unit or "-"
         ax.set_xlabel(f"{dist.responses[r]} level [{unit}]")
         ax.set_ylabel("P(maximum > level) per cycle [-]")
         ax.set_ylim(bottom=0.3 / (total[r].max() * years.max() * YEAR), top=1.5)
