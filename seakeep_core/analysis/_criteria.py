@@ -34,7 +34,8 @@ def _criteria_in_sea_states(analysis, result, out):
     for sea_name, sea in analysis.sea_states.items():
         for crit in pack.criteria:
             m = response_moments(_transfer_for(result, crit), sea, ship_heading=analysis.ship_headings,
-                                 speed=analysis.speeds, orders=crit.required_orders)
+                                 speed=analysis.speeds, orders=crit.required_orders,
+                                 energy_tolerance=1.0 - analysis.response_coverage)
             moments = {int(n): m.sel(order=n).transpose("ship_heading", "speed").values for n in crit.required_orders}
             stat = np.asarray(crit.statistic(moments), float)
             util = np.asarray(crit.utilisation(moments), float)

@@ -54,6 +54,8 @@ class Analysis:
     longterm: dict | None = None
     #: responses from [[skpfit]] tables (SkpResponse), also in ``responses``
     skpfits: tuple = ()
+    #: [statistics] response_coverage: statistics in sea states warn when less of a response's variance is held
+    response_coverage: float = 0.999
 
 
 def edge_units(params: dict) -> dict:
@@ -201,7 +203,8 @@ def load_analysis(path, *, registry: Registry | None = None) -> Analysis:
                     responses=responses, sea_states=sea_states, ship_headings=ship_headings,
                     duration=float(stats["duration_s"]), criteria=criteria, operability=doc["operability"],
                     output=output, checks=checks, refine=bool(motions["refine"]), polar=polar,
-                    restraints=restraints, longterm=longterm, skpfits=skpfits)
+                    restraints=restraints, longterm=longterm, skpfits=skpfits,
+                    response_coverage=float(stats["response_coverage"]))
 
 
 def _tables(checker: Checker, value, key: str) -> list:

@@ -147,7 +147,8 @@ def _statistics(analysis, result, out):
     for sea_name, sea in analysis.sea_states.items():
         for key, transfer in result.transfers.items():
             result.statistics[(sea_name, key)] = short_term(transfer, sea, ship_heading=analysis.ship_headings,
-                                                            speed=analysis.speeds, duration=analysis.duration)
+                                                            speed=analysis.speeds, duration=analysis.duration,
+                                                            energy_tolerance=1.0 - analysis.response_coverage)
     write_statistics_table(out / "statistics.csv", result.statistics, {r.key: r.units for r in analysis.responses},
                            analysis.ship_headings, analysis.speeds)
     if analysis.output["plots"]:

@@ -60,6 +60,9 @@ SEA_STATE = {
 STATISTICS = {
     "ship_heading_deg": F("numbers", help="ship headings in degrees, earth frame"),
     "duration_s": F("number", default=10800.0, **POSITIVE, help="duration of a sea state in s"),
+    "response_coverage": F("number", default=0.999, exclusive_minimum=0.0, maximum=1.0,
+                           help="fraction of each response's variance in a sea state the RAO frequencies must hold "
+                                "(bound in docs/statistics.md); below it the run warns"),
 }
 CRITERIA = {
     "pack": F("string", help="name of a registered criteria pack"),

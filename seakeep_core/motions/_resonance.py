@@ -29,6 +29,9 @@ GROWTH = 1.3
 MAX_ADDED = 2
 #: a resonance whose DOF responds (is excited) below this fraction of its largest value is ignored
 NEGLIGIBLE = 1e-2
+#: a thin peak whose RAO stays below this fraction of the DOF's largest amplitude at that speed over all headings
+#: (1 % of its power) is not warned about: resolving it changes the DOF's variance by less than that peak holds
+MINOR_PEAK = 0.1
 _OSCILLATING = ("heave", "roll", "pitch")
 
 
@@ -125,7 +128,10 @@ def warn_thin_peaks(system, additional_damping, xi, stacklevel: int = 4) -> None
 
     Uses the radiation damping and the additional damping actually used at the grid node nearest to each
     resonance, and the system's stiffness; DOFs that do not respond at that heading and speed (roll in head
-    seas) are skipped. ``xi`` (w, h, s, 6) are the RAOs solved.
+    seas) are skipped, and so are minor peaks: where the RAO around the resonance (within a bandwidth or a grid
+    step of it) stays below :data:`MINOR_PEAK` of the DOF's largest amplitude at that speed over all headings
+    (e.g. the roll peak of the overtaking encounter root in waves of λ/L ≈ 0.08, 2 % of the beam-sea peak).
+    ``xi`` (w, h, s, 6) are the RAOs solved.
     """
     from ._solve import natural_periods
 
@@ -135,6 +141,7 @@ def warn_thin_peaks(system, additional_damping, xi, stacklevel: int = 4) -> None
     b_add = np.broadcast_to(additional_damping, (*system.omega_e.shape, 6, 6))
     worst = None
     responds = _significant(xi)
+    largest = np.abs(xi).max(axis=(0, 1))  # (s, 6): each DOF's largest amplitude at each speed
     for dof, h, s, root, slope in resonances(system.omega, system.heading, system.speed, natural,
                                              system.db.water_depth, system.db.g):
         if not responds[h, s, dof]:
@@ -144,7 +151,11 @@ def warn_thin_peaks(system, additional_damping, xi, stacklevel: int = 4) -> None
             system.restraints.damping[dof, dof]
         wn = natural[DOFS[dof]]
         width = _bandwidth(b, system.stiffness[dof, dof], wn, slope)
-        steps = width / _local_step(system.omega, root)
+        step = _local_step(system.omega, root)
+        steps = width / step
+        near = np.abs(system.omega - root) <= max(width, step)
+        if np.abs(xi[near, h, s, dof]).max(initial=0.0) < MINOR_PEAK * largest[s, dof]:
+            continue
         if steps < STEPS_PER_BANDWIDTH and (worst is None or steps < worst[0]):
             worst = (steps, DOFS[dof], root, system.heading[h], system.speed[s], width)
     if worst is not None:

@@ -124,7 +124,7 @@ def moment_array(transfer, sea_state, *, ship_heading=None, speed=None, orders=(
         raise InputError(f"method must be 'auto', 'heading_first' or 'frequency_first', got {method!r}")
 
     lo_w, hi_w, t_w, inside = omega_weights(tr.omega, omega)
-    _check_energy_outside(variance, inside, tr.omega, energy_tolerance)
+    wave_outside = _wave_fraction_outside(variance, inside)
     # With a cached |H|² a gather of the energetic frequencies costs more than summing a few zero rows
     active_w = inside if tr.power is not None else inside & (variance.sum(axis=(0, 2)) > 0)
     active_d = variance[:, active_w, :].sum(axis=(0, 1)) > 0
@@ -151,18 +151,81 @@ def moment_array(transfer, sea_state, *, ship_heading=None, speed=None, orders=(
                 moments[rows, ..., seas] = contract(power, we_n, (lo, hi, t), v[seas])
         if not np.all(np.isfinite(moments)):  # NaN/inf in the transfer where the sea has energy propagate here
             tr.raise_non_finite()
+    if wave_outside.max(initial=0.0) > energy_tolerance:
+        _check_response_tail(tr, omega, direction, variance, inside, psi, u_index, order, moments, energy_tolerance,
+                             float(wave_outside.max()))
     return moments, tr, psi, speeds, order, batched
 
 
-def _check_energy_outside(variance, inside, omega_t, tolerance) -> None:
+#: |H|² rising over the last grid step by more than this fraction of its peak: the edge value is no bound beyond
+EDGE_RISE = 1e-2
+
+
+def _wave_fraction_outside(variance, inside) -> np.ndarray:
+    """Fraction [-] of each sea state's wave variance outside the transfer's frequency range."""
     total = variance.sum(axis=(1, 2))
     outside = variance[:, ~inside, :].sum(axis=(1, 2))
-    fraction = np.divide(outside, total, out=np.zeros_like(total), where=total > 0)
-    worst = float(fraction.max(initial=0.0))
+    return np.divide(outside, total, out=np.zeros_like(total), where=total > 0)
+
+
+def _check_energy_outside(variance, inside, omega_t, tolerance) -> None:
+    """Warn when more than ``tolerance`` of a sea state's wave variance is outside ``omega_t`` (no transfer known)."""
+    worst = float(_wave_fraction_outside(variance, inside).max(initial=0.0))
     if worst > tolerance:
         warnings.warn(f"{100 * worst:.3g} % of the sea state's wave variance lies outside the transfer's "
                       f"frequency range [{omega_t[0]:.4g}, {omega_t[-1]:.4g}] rad/s, where the response is "
                       "taken as zero; extend the RAO frequencies", SeakeepWarning, stacklevel=3)
+
+
+def _check_response_tail(tr, omega, direction, variance, inside, psi, u_index, order, moments, tolerance,
+                         wave_fraction) -> None:
+    """Warn when the response variance missed outside the transfer's frequencies may exceed ``tolerance``.
+
+    Bound (docs/statistics.md): beyond a grid edge ω_e (ω_max or ω_min) the response is taken as zero. For
+    each response, transfer heading β_j and speed, |H(ω, β_j)|² beyond the edge is bounded by B = |H(ω_e, β_j)|²
+    where |H|² does not rise towards the edge over the last grid step (by more than :data:`EDGE_RISE` of its
+    largest value at that β_j and speed), else
+    by the largest |H(ω, β_j)|² on the grid (a resonance or a rise cut by the edge). The missed variance is then
+    at most
+
+        m0_tail = Σ_{ω outside, θ} B(θ − ψ, U) v(ω, θ)     (heading interpolation as the kernel's),
+
+    and the check is m0_tail / (m0 + m0_tail) ≤ ``tolerance`` for every response, speed, ship heading and sea
+    state. Without order 0 among the moments the wave variance outside is checked instead.
+    """
+    zero = np.nonzero(order == 0.0)[0]
+    if zero.size == 0 or tr.omega.size < 2:
+        _check_energy_outside(variance, inside, tr.omega, tolerance)
+        return
+    power = np.abs(tr.values[..., u_index]) ** 2  # (r, ω, β_j, U)
+    peak = power.max(axis=1)  # (r, β_j, U)
+    lo, hi, t = heading_weights(tr.heading, direction[None, :] - psi[:, None])  # (ψ, θ)
+    tail = np.zeros((power.shape[0], power.shape[3], psi.size, variance.shape[0]))  # (r, U, ψ, s)
+    for node, inner, side in ((-1, -2, omega > tr.omega[-1]), (0, 1, omega < tr.omega[0])):
+        side = side & ~inside
+        if not side.any():
+            continue
+        edge, before = power[:, node], power[:, inner]
+        bound = np.where(edge - before > EDGE_RISE * peak, peak, edge)  # (r, β_j, U)
+        v_side = variance[:, side, :].sum(axis=1)  # (s, θ)
+        w = bound[:, lo] * (1.0 - t)[None, :, :, None] + bound[:, hi] * t[None, :, :, None]  # (r, ψ, θ, U)
+        tail += np.einsum("rptu,st->rups", w, v_side)
+    m0 = moments[:, zero[0]]  # (r, U, ψ, s)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        fraction = np.where(tail > 0, tail / (m0 + tail), 0.0)
+    worst = np.unravel_index(int(np.argmax(fraction)), fraction.shape)
+    if fraction[worst] > tolerance:
+        warnings.warn(f"up to {100 * fraction[worst]:.3g} % of the variance of {_label(tr, int(worst[0]))!r} may "
+                      f"lie outside the transfer's frequency range [{tr.omega[0]:.4g}, {tr.omega[-1]:.4g}] rad/s "
+                      f"(bound from the transfer at the grid edge; {100 * wave_fraction:.3g} % of the sea state's "
+                      "wave variance lies there), where the response is taken as zero; extend the RAO frequencies",
+                      SeakeepWarning, stacklevel=3)
+
+
+def _label(tr, r: int) -> str:
+    if tr.responses is not None:
+        return str(tr.responses[r])
+    return str(tr.attrs.get("label") or "the response")
 
 
 def _power(tr, rows: slice, u_index, w_weights) -> np.ndarray:

@@ -22,7 +22,7 @@ from seakeep_core.cli import main
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "monohull" / "analysis.toml"
 FIGURES = {"rao_0kn.png", "rao_10kn.png", "rao_15kn.png", "polar_design.png", "polar_sea_and_swell.png",
            "limiting_hs_headings.png", "limiting_hs_head_seas.png", "operability_polar.png",
-           "operability_vs_heading.png", "operability_per_criterion.png"}
+           "operability_vs_heading.png", "operability_per_criterion.png", "longterm_exceedance.png"}
 
 
 @pytest.fixture(scope="module")
@@ -38,19 +38,20 @@ def example_run(tmp_path_factory):
 
 
 def test_example_runs_with_only_the_known_warnings(example_run):
-    """The shipped example prints exactly two known warnings, grouped at the end (issue 9 §5 wants none; both
-    are open there): the spectral tail above the database's 3 rad/s (< 0.5 % of the variance), and the roll
-    resonance of the second encounter root at ω ≈ 2.55 rad/s in quartering seas at 10 kn (λ/L ≈ 0.08), which
-    the capped resonance refinement does not reach."""
+    """The shipped example prints exactly one known warning, grouped at the end (issue 9 §5 wants none).
+
+    The spectral-tail warning is gone honestly: the kernel bounds each response's missed variance by
+    |H(ω_max)|² × the wave variance above ω_max (docs/statistics.md) and the example states its accepted
+    response coverage (relative motion, which tends to the wave elevation, may miss 0.64 % of its variance in
+    'sea and swell'). The peak of the overtaking encounter root at ω ≈ 2.55 rad/s (30°, 10 kn) is 2 % of the
+    roll peak and no longer warned about (MINOR_PEAK). Left: the roll peak of that root at 52.5°, 10 kn
+    (ω ≈ 2.65 rad/s, 11 % of the roll peak), which the point budget of the refinement does not resolve."""
     code, _, err = example_run
     assert code == 0, err
     lines = err.strip().splitlines()
-    assert lines[0] == "seakeep: 2 warnings:", err
-    assert len(lines) == 3, err
-    tail = next(line for line in lines[1:] if "outside the transfer's frequency range [0.1, 3] rad/s" in line)
-    assert float(tail.split("- ")[1].split(" %")[0]) < 0.5
-    peak = next(line for line in lines[1:] if "roll resonance" in line)
-    assert "heading 30°" in peak and "fewer than 4" in peak
+    assert lines[0] == "seakeep: 1 warning:", err
+    assert len(lines) == 2, err
+    assert "roll resonance" in lines[1] and "heading 52.5°" in lines[1] and "fewer than 4" in lines[1]
 
 
 def test_example_writes_every_figure(example_run):
