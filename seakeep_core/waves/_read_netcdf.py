@@ -85,6 +85,8 @@ def read_era5(path, first_frequency_hz: float = ERA5_FIRST_FREQUENCY_HZ):
         d2fd = ds["d2fd"].load()
         batch = [d for d in d2fd.dims if d not in ("frequency", "direction")]
         log10 = d2fd.transpose(*batch, "frequency", "direction").values
+        if np.any(np.isposinf(log10)):  # NaN (missing: land, ice) and -inf (log10 of 0) are zero density
+            raise InputError(f"{path}: d2fd (log10 of the density) holds +inf; the file is corrupt")
         density = np.where(np.isfinite(log10), 10.0 ** np.where(np.isfinite(log10), log10, 0.0), 0.0)
         n_f = _bins(ds["frequency"].values, path, "frequency")
         n_d = _bins(ds["direction"].values, path, "direction")

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..errors import InputError
+import numpy as np
+
+from ..errors import InputError, SeakeepError
 from ._read_ascii import read_ww3_ascii
 from ._read_ndbc import read_ndbc
 from ._read_netcdf import read_era5, read_ww3
@@ -68,4 +70,40 @@ def read_spectra(path, format: str | None = None, **options):
     fmt = format or guess_format(path)
     if fmt not in READERS:
         raise InputError(f"unknown spectra format {fmt!r}; expected one of {sorted(READERS)}")
-    return READERS[fmt](path, **options)
+    if fmt not in NETCDF_FORMATS:
+        return check_spectra(READERS[fmt](path, **options), path)
+    try:
+        return check_spectra(READERS[fmt](path, **options), path)
+    except SeakeepError:
+        raise
+    except Exception as exc:  # the netCDF library's own parsing of a corrupt file (KeyError, struct.error, ...)
+        raise InputError(f"cannot read netCDF spectra file {path}: the file is corrupt ({type(exc).__name__}: "
+                         f"{str(exc)[:120]})") from None
+
+
+#: formats read through the netCDF library (whose errors on corrupt bytes are not ours to name)
+NETCDF_FORMATS = ("ww3", "era5")
+
+
+def check_spectra(ds, path):
+    """The dataset of a reader, or :class:`InputError` naming ``path`` when its densities are not finite and
+    ≥ 0 or its frequencies / directions are not finite (found by the spectra fuzzer, tests/fuzz)."""
+    efth = np.asarray(ds["efth"].values)
+    if not np.issubdtype(efth.dtype, np.number):
+        raise InputError(f"{path}: spectral densities are not numbers (dtype {efth.dtype})")
+    bad = ~np.isfinite(efth) | (efth < 0)
+    if bad.any():
+        index = tuple(int(i[0]) for i in np.nonzero(bad))
+        where = ", ".join(f"{d}={ds['efth'][d].values[i] if d in ds.coords else i}"
+                          for d, i in zip(ds["efth"].dims, index, strict=True))
+        raise InputError(f"{path}: {int(bad.sum())} spectral densities are not finite and >= 0, first "
+                         f"{efth[index]!r} at {where}")
+    for name in ("freq", "dir"):
+        values = np.asarray(ds[name].values, dtype=float)
+        if not np.all(np.isfinite(values)):
+            raise InputError(f"{path}: coordinate {name!r} has non-finite values")
+    freq = np.asarray(ds["freq"].values, dtype=float)
+    if np.any(freq <= 0) or np.any(np.diff(freq) <= 0):
+        raise InputError(f"{path}: frequencies must be > 0 Hz and strictly increasing, got "
+                         f"{np.array2string(freq, threshold=8, precision=4)}")
+    return ds

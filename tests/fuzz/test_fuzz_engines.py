@@ -9,8 +9,11 @@ Each mutant is opened (``validate=False``), validated, and — when it opens —
 and a database that passes gives finite RAOs. A mutant that only ``open_hydrodb``'s catch-all wrapper
 catches counts as a failure too: the engine must name the field it could not read.
 
-``SEAKEEP_FUZZ_MUTANTS`` (default 100 per engine) and ``SEAKEEP_FUZZ_SEED`` (default 0) choose how
-many mutants and which; the CI default keeps the whole file to a few tens of seconds.
+The real Nemoh v3 layout (``nemoh_real``: the WEC-Sim sphere, ``Nemoh.cal`` with ``Mesh/``, ``Mechanics/``
+and ``Results/``) mutates ``Nemoh.cal`` in half of its mutants and one of the other files otherwise.
+
+``SEAKEEP_FUZZ_MUTANTS`` (default 200 per engine) and ``SEAKEEP_FUZZ_SEED`` (default 0) choose how
+many mutants and which; the CI default keeps the whole file to about a minute on a busy 2-core machine.
 """
 
 from __future__ import annotations
@@ -32,7 +35,7 @@ from fuzz_mutations import mutate_bytes, mutate_dataset
 import seakeep_core as sk
 from seakeep_core import HydroDBError, SeakeepError
 
-MUTANTS = int(os.environ.get("SEAKEEP_FUZZ_MUTANTS", "100"))
+MUTANTS = int(os.environ.get("SEAKEEP_FUZZ_MUTANTS", "200"))
 SEED = int(os.environ.get("SEAKEEP_FUZZ_SEED", "0"))
 #: A clean error is short: at most this many lines and characters.
 MAX_LINES, MAX_CHARS = 6, 1200
@@ -49,6 +52,8 @@ class Case:
     open: str  # the path passed to open_hydrodb, relative to the case folder ("" = the folder)
     options: dict = field(default_factory=dict)
     netcdf: bool = False
+    root: str = "fuzz"  # folder under tests/data holding ``folder``
+    focus: str | None = None  # a file that takes half of the mutants
 
 
 CASES = {
@@ -60,21 +65,25 @@ CASES = {
                   {**SI, "water_depth": np.inf, "reference_point": (0.0, 0.0, 0.0)}),
     "sesam": Case("sesam", "sesam", ("slowdrift_G1.SIF",), "slowdrift_G1.SIF"),
     "aqwa": Case("aqwa", "aqwa", ("sphere.AH1",), "sphere.AH1"),
+    "nemoh_real": Case("nemoh", "nemoh_v3.0.2/sphere",
+                       ("Nemoh.cal", "Mesh/Hydrostatics.dat", "Mesh/KH.dat", "Mesh/Inertia_hull.dat",
+                        "Mechanics/Inertia.dat", "Mechanics/Kh.dat", "Mechanics/Km.dat", "Mechanics/Badd.dat",
+                        "Results/ExcitationForce.tec", "Results/DiffractionForce.tec", "Results/FKForce.tec",
+                        "Results/RadiationCoefficients.tec"), "", root="hydro/real/wecsim", focus="Nemoh.cal"),
 }
 
 
 @pytest.fixture(scope="module")
 def originals(data_dir, tmp_path_factory) -> dict[str, dict[str, bytes]]:
     """The bytes of every case's files (the seakeep netCDF written from the Capytaine box barge)."""
-    root = data_dir / "fuzz"
     out = {}
     for name, case in CASES.items():
         if name == "netcdf":
             path = tmp_path_factory.mktemp("seakeep_nc") / "box_barge_seakeep.nc"
-            sk.open_hydrodb(root / "box_barge" / "box_barge.nc", engine="capytaine").to_netcdf(path)
+            sk.open_hydrodb(data_dir / "fuzz" / "box_barge" / "box_barge.nc", engine="capytaine").to_netcdf(path)
             out[name] = {"box_barge_seakeep.nc": path.read_bytes()}
         else:
-            out[name] = {f: (root / case.folder / f).read_bytes() for f in case.files}
+            out[name] = {f: (data_dir / case.root / case.folder / f).read_bytes() for f in case.files}
     return out
 
 
@@ -93,8 +102,9 @@ def _loading(db: sk.HydroDB) -> sk.LoadingCondition:
 
 def _mutant(case: Case, files: dict[str, bytes], rng: random.Random, folder: Path) -> tuple[Path, str]:
     """Write the case's files into ``folder`` with one of them mutated; returns the path to open."""
-    target = rng.choice(sorted(files))
+    target = case.focus if case.focus and rng.random() < 0.5 else rng.choice(sorted(files))
     for name, data in files.items():
+        (folder / name).parent.mkdir(parents=True, exist_ok=True)
         (folder / name).write_bytes(data)
     path = folder / target
     if case.netcdf and rng.random() < 0.7:
@@ -179,10 +189,16 @@ def test_mutants_fail_cleanly_or_solve_finite(engine, originals, tmp_path):
     assert not failures, f"{len(failures)} of {MUTANTS} {engine} mutants:\n" + "\n".join(failures[:25])
 
 
+def engine_key(case: Case) -> str:
+    """The CASES key of ``case``."""
+    return next(k for k, c in CASES.items() if c is case)
+
+
 def _write_clean(case: Case, originals, tmp_path: Path) -> Path:
     folder = tmp_path / "clean"
     folder.mkdir()
-    for name, data in originals[case.engine].items():
+    for name, data in originals[engine_key(case)].items():
+        (folder / name).parent.mkdir(parents=True, exist_ok=True)
         (folder / name).write_bytes(data)
     return folder / case.open
 
