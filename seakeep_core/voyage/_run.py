@@ -30,7 +30,7 @@ def run_voyage(vf, out_dir, *, progress=None, overwrite: bool = False) -> list[s
     sea = a.sea_states.get(a.linearise_in) if a.linearise_in else None
     motions = solve_motions(a.hydrodb, a.loading, damping=a.damping, speeds=speeds, headings=a.headings,
                             omegas=a.omegas, sea_state=sea, roll_amplitude=a.roll_amplitude,
-                            speed_method=a.speed_method, checks=a.checks, refine=a.refine)
+                            speed_method=a.speed_method, checks=a.checks, refine=a.refine, **a.restraints)
     transfers = [r.transfer(motions) for r in a.responses]
     report("motions", 1, 1)
     result = simulate(vf.route, vf.hindcast, transfers, a.criteria, departures=vf.departures, step=vf.step,
