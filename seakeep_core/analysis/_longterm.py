@@ -143,7 +143,7 @@ def _write_extremes(path, dist, table) -> None:
     extreme = table["extreme"].transpose("response", ..., "years")
     kept = list(dist.group_dims)
     grids = np.meshgrid(*(dist.group_coords[d] for d in kept), table["years"].values, indexing="ij")
-    header = [{"ship_heading": "ship_heading_deg", "speed": "speed_kn"}[d] for d in kept] + ["years"]
+    header = [{"ship_heading": "ship_heading_deg", "speed": "speed_kn"}[d] for d in kept] + ["exposure_years"]
     columns = [np.rad2deg(g.ravel()) if d == "ship_heading" else ms_to_knots(g.ravel())
                for d, g in zip(kept, grids, strict=False)]
     columns.append(grids[-1].ravel())

@@ -107,7 +107,7 @@ def test_longterm_table_matches_long_term(analysis_dir):
     expected = dist.extreme([1.0, 25.0]).transpose("response", "speed", "years").values  # (2, 2 speeds, 2 years)
     with open(analysis_dir / "out" / "longterm_extremes.csv", encoding="utf-8") as fh:
         rows = list(csv.DictReader(fh))
-    assert list(rows[0]) == ["speed_kn", "years", "roll_extreme_deg", "acc_z@bow_extreme_g"]
+    assert list(rows[0]) == ["speed_kn", "exposure_years", "roll_extreme_deg", "acc_z@bow_extreme_g"]
     got_roll = np.array([float(r["roll_extreme_deg"]) for r in rows]).reshape(2, 2)
     got_acc = np.array([float(r["acc_z@bow_extreme_g"]) for r in rows]).reshape(2, 2)
     np.testing.assert_allclose(got_roll, np.rad2deg(expected[0]), rtol=1e-5)

@@ -21,7 +21,7 @@ from seakeep_core.conventions import KNOT, STANDARD_GRAVITY
 EXAMPLE = Path(__file__).resolve().parents[3] / "examples" / "monohull" / "analysis.toml"
 #: unit suffixes of seakeep's CSV columns
 UNIT_SUFFIXES = ("_s", "_deg", "_kn", "_g", "_m", "_pct", "_per_m", "_per_s", "_deg_per_s", "_deg_per_s2", "_N",
-                 "_N_m")
+                 "_N_m", "_years")
 #: columns whose unit is given per row in the file's ``units`` column (long tables mixing criteria)
 PER_ROW_UNITS = {"statistic", "allowable"}
 
@@ -37,6 +37,8 @@ def example_run(tmp_path_factory):
     start = text.index("ship_heading_deg = [")
     end = text.index("]", text.index("345.0", start)) + 1
     text = text[:start] + "ship_heading_deg = [0.0, 90.0, 180.0]" + text[end:] + "\n[output]\nplots = false\n"
+    start = text.index("heading_weights = [")  # [longterm]: per ship heading, half the time at each speed
+    text = text[:start] + "speed_weights = [0.5, 0.5]" + text[text.index("]", text.index("speed_weights")) + 1:]
     (tmp / "analysis.toml").write_text(text, encoding="utf-8")
     analysis = load_analysis(tmp / "analysis.toml")
     result = run_analysis(analysis, tmp / "results")
@@ -53,7 +55,7 @@ def test_every_csv_column_names_its_unit(example_run):
     _, _, out = example_run
     tables = sorted(out.glob("*.csv"))
     assert {p.name for p in tables} >= {"raos.csv", "statistics.csv", "criteria.csv", "rms_per_unit_hs.csv",
-                                        "limiting_hs.csv", "operability.csv"}
+                                        "limiting_hs.csv", "operability.csv", "longterm_extremes.csv"}
     for path in tables:
         header = _header(path)
         for name in header:
