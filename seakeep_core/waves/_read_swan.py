@@ -47,6 +47,8 @@ def read_swan(path):
             dirs = f.numbers(n, "directions [deg]")
         elif key == "QUANT":
             nq = f.integer(f.next("the number of quantities"), "number of quantities")
+            if nq < 1:  # found by the spectra fuzzer (seed 3, mutant 92: two lines swapped)
+                raise f.error(f"number of quantities is {nq}; expected at least 1 (VaDens)")
             names = []
             for _ in range(nq):
                 names.append(_keyword(f.next("a quantity name")))

@@ -85,3 +85,15 @@ def test_era5_positive_infinite_log_density_is_refused(samples, tmp_path):
     ds.to_netcdf(path, engine="scipy", format="NETCDF3_64BIT")
     with pytest.raises(InputError, match=re.escape(str(path)) + ".*holds \\+inf"):
         read_spectra(path, format="era5")
+
+
+def test_swan_zero_quantities_is_a_clean_error(samples, tmp_path):
+    """Fuzz seed 3, swan mutant 92 (two lines swapped put a row of zeros after QUANT): the number of
+    quantities 0 raised a raw IndexError."""
+    lines = (samples / "swanfile.spec").read_text().splitlines(keepends=True)
+    k = next(i for i, line in enumerate(lines) if line.strip() == "QUANT") + 1
+    lines[k] = "     0                                  number of quantities in table\n"
+    path = tmp_path / "bad.spec"
+    path.write_text("".join(lines))
+    with pytest.raises(InputError, match=re.escape(str(path)) + ".*number of quantities is 0"):
+        read_spectra(path, format="swan")
