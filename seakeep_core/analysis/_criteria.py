@@ -34,7 +34,8 @@ def _criteria_in_sea_states(analysis, result, out):
     for sea_name, sea in analysis.sea_states.items():
         for crit in pack.criteria:
             m = response_moments(_transfer_for(result, crit), sea, ship_heading=analysis.ship_headings,
-                                 speed=analysis.speeds, orders=crit.required_orders)
+                                 speed=analysis.speeds, orders=crit.required_orders,
+                                 energy_tolerance=1.0 - analysis.response_coverage)
             moments = {int(n): m.sel(order=n).transpose("ship_heading", "speed").values for n in crit.required_orders}
             stat = np.asarray(crit.statistic(moments), float)
             util = np.asarray(crit.utilisation(moments), float)
@@ -88,7 +89,11 @@ def _limiting_hs(analysis, result, out):
     sea = result.motions.info.get("sea_state")
     limiting.attrs["limiting_hs_method"] = ("linear shortcut (RAOs linearised once" +
                                             (f", in sea state {sea})" if sea else ")"))
-    if any(m.amplitude_dependent for m in analysis.damping):  # the RAO depends on Hs: solve for it
+    skp = {r.key for r in analysis.skpfits} & set(labels)
+    if any(m.amplitude_dependent for m in analysis.damping) and (analysis.restraints or skp):
+        why = "restraints" if analysis.restraints else f"SKP-fitted responses ({', '.join(sorted(skp))})"
+        limiting.attrs["limiting_hs_method"] += f"; the self-consistent limit does not take {why}"
+    elif any(m.amplitude_dependent for m in analysis.damping):  # the RAO depends on Hs: solve for it
         from ..criteria import limiting_hs_consistent
 
         write_table(limiting, out / "limiting_hs_linear_shortcut.csv")
