@@ -1,0 +1,303 @@
+"""Time-dependent earliest-arrival search (label-setting A*) with waiting at nodes.
+
+The label of a node is the earliest time the ship can be there. Expanding a node evaluates all its out-edges
+at once, at departure offsets 0, Δw, 2Δw, …, ``max_wait`` after the node's label, in *one* call of the edge
+model (an (m, w) array of departure times), and keeps per edge the offset that arrives first (the smallest
+wait on ties). Waiting makes arrival non-decreasing in the time the ship reaches a node (FIFO), which is what
+makes label setting exact: with waits allowed on the discrete offsets, the result is the earliest arrival over
+all paths that leave each node at its label plus one of the offsets.
+
+The A* heuristic is the remaining geodesic (or straight) distance divided by ``max_speed``, the largest speed
+over ground on any edge. It is admissible and consistent (the distance to the end obeys the triangle inequality
+and no edge is sailed faster than ``max_speed``), so the first time the end is taken off the heap its label is
+optimal and A* returns the same arrival as Dijkstra (``heuristic=False``) while expanding fewer nodes. An edge
+sailed faster than ``max_speed`` would break that; the search checks every evaluated edge and raises.
+"""
+
+from __future__ import annotations
+
+import heapq
+from collections.abc import Callable
+
+import attrs
+import numpy as np
+
+from ..errors import InputError
+from ._graph import Graph
+
+
+class NoRouteError(InputError):
+    """The destination cannot be reached: every path is closed (or too long to wait out).
+
+    Attributes
+    ----------
+    reached : int
+        Number of nodes the search reached.
+    blocked_edges : ndarray
+        Edges from a reached node to an unreached one that were closed at every departure tried.
+    opens_at : float or None
+        The earliest departure time [s] at which one of ``blocked_edges`` opens, when ``horizon`` let the search
+        probe later times; None if unknown.
+    opens_edge : int or None
+        That edge.
+    """
+
+    def __init__(self, message, *, reached=0, blocked_edges=(), opens_at=None, opens_edge=None):
+        super().__init__(message)
+        self.reached = int(reached)
+        self.blocked_edges = np.asarray(blocked_edges, dtype=np.int64)
+        self.opens_at = opens_at
+        self.opens_edge = opens_edge
+
+
+def _frozen(value) -> np.ndarray:
+    arr = np.ascontiguousarray(value)
+    arr.setflags(write=False)
+    return arr
+
+
+@attrs.frozen(eq=False)
+class SearchResult:
+    """The earliest-arrival route found by :func:`earliest_arrival`.
+
+    Attributes
+    ----------
+    nodes : ndarray, (k,) int
+        Node ids from start to end.
+    edges : ndarray, (k - 1,) int
+        Edge ids sailed.
+    depart : ndarray, (k - 1,)
+        Time each edge is started, after any wait at its tail [s, same time origin as ``departure``].
+    arrive : ndarray, (k - 1,)
+        Time each edge's head is reached [s].
+    wait : ndarray, (k - 1,)
+        Waiting at the tail node before each edge [s].
+    choice : ndarray, (k - 1,) int
+        The edge model's choice on each edge (e.g. the index of the speed sailed).
+    expanded : int
+        Nodes expanded (taken off the heap) by the search.
+    departure : float
+        Departure time from the start node [s].
+    reached : int
+        Nodes with a finite label when the search stopped.
+    """
+
+    nodes: np.ndarray = attrs.field(converter=_frozen)
+    edges: np.ndarray = attrs.field(converter=_frozen)
+    depart: np.ndarray = attrs.field(converter=_frozen)
+    arrive: np.ndarray = attrs.field(converter=_frozen)
+    wait: np.ndarray = attrs.field(converter=_frozen)
+    choice: np.ndarray = attrs.field(converter=_frozen)
+    expanded: int
+    departure: float = 0.0
+    reached: int = 0
+
+    @property
+    def arrival(self) -> float:
+        """Arrival time at the end node [s]."""
+        return float(self.arrive[-1])
+
+    @property
+    def duration(self) -> float:
+        """Time from departure to arrival, waits included [s]."""
+        return self.arrival - self.departure
+
+    @property
+    def total_wait(self) -> float:
+        """Total time spent waiting at nodes [s]."""
+        return float(self.wait.sum())
+
+
+def _offsets(wait_step, max_wait) -> np.ndarray:
+    max_wait = float(max_wait)
+    if not np.isfinite(max_wait) or max_wait < 0:
+        raise InputError(f"max_wait must be a finite time >= 0 s, got {max_wait!r}")
+    if max_wait == 0:
+        return np.zeros(1)
+    if wait_step is None:
+        raise InputError(f"max_wait = {max_wait} s needs a wait_step [s] (the spacing of the waits tried)")
+    wait_step = float(wait_step)
+    if not np.isfinite(wait_step) or wait_step <= 0:
+        raise InputError(f"wait_step must be a time > 0 s, got {wait_step!r}")
+    n = int(np.floor(max_wait / wait_step * (1 + 1e-12))) + 1
+    return np.arange(n) * wait_step
+
+
+def _evaluate(edge_time, edges, t_dep):
+    travel, choice = edge_time(edges, t_dep)
+    travel = np.asarray(travel, dtype=float)
+    if travel.shape != t_dep.shape:
+        travel = np.broadcast_to(travel, t_dep.shape)
+    choice = np.broadcast_to(np.asarray(choice), t_dep.shape)
+    if np.any(np.isnan(travel)) or np.any(travel < 0):
+        bad = int(np.flatnonzero(np.isnan(travel).any(axis=1) | (travel < 0).any(axis=1))[0])
+        raise InputError(f"edge_time returned a travel time of {travel[bad].min()!r} s for edge {int(edges[bad])}; "
+                         "expected >= 0 s, or inf for a closed edge")
+    return travel, choice
+
+
+def earliest_arrival(graph: Graph, departure: float, edge_time: Callable, *, max_speed: float,
+                     wait_step: float | None = None, max_wait: float = 0.0, heuristic: bool = True,
+                     horizon: float | None = None, progress=None) -> SearchResult:
+    """Earliest arrival at ``graph.end`` leaving ``graph.start`` at ``departure``, through a time-dependent graph.
+
+    Parameters
+    ----------
+    graph : Graph
+        The spatial graph.
+    departure : float
+        Departure time [s] (any origin; the edge model reads the same clock).
+    edge_time : callable
+        ``edge_time(edge_ids, t_depart) -> (travel_time, choice)``: ``edge_ids`` an (m,) int array,
+        ``t_depart`` an (m, w) float array of departure times [s]; returns the travel times [s] (same shape,
+        ``inf`` where the edge is closed at that time) and an int array of the model's choice (e.g. the
+        speed index), same shape.
+    max_speed : float
+        An upper bound of the speed over ground on every edge [m/s] (length / travel time); the heuristic
+        divides the remaining distance by it. Exceeding it raises :class:`InputError`.
+    wait_step, max_wait : float
+        Waits tried at each node [s]: 0, wait_step, …, up to max_wait. ``max_wait = 0`` (default): no waiting.
+    heuristic : bool
+        True: A*. False: plain time-dependent Dijkstra (same result, more nodes expanded).
+    horizon : float, optional
+        If the end cannot be reached, probe the closed frontier edges at departures up to this time [s] (in
+        steps of ``wait_step``, or 1 h) to report when the first one opens.
+    progress : callable, optional
+        ``progress(step, done, total)``, called about every 2 % of the nodes expanded.
+
+    Returns
+    -------
+    SearchResult
+
+    Raises
+    ------
+    NoRouteError
+        The end is not reachable; the message gives the nodes reached and, with ``horizon``, the earliest time
+        a blocking edge opens.
+    """
+    if not isinstance(graph, Graph):
+        raise InputError(f"graph must be a seakeep_core.routing.Graph, got {type(graph).__name__}")
+    departure = float(departure)
+    if not np.isfinite(departure):
+        raise InputError(f"departure must be a finite time [s], got {departure!r}")
+    max_speed = float(max_speed)
+    if not np.isfinite(max_speed) or max_speed <= 0:
+        raise InputError(f"max_speed must be a speed > 0 m/s, got {max_speed!r}")
+    offsets = _offsets(wait_step, max_wait)
+    w = offsets.size
+    n = graph.n_nodes
+    indptr, indices, length = graph.indptr, graph.indices, graph.length
+    h = graph.to_end / max_speed if heuristic else np.zeros(n)
+    label = np.full(n, np.inf)
+    pred = np.full(n, -1, dtype=np.int64)
+    pred_wait = np.zeros(n)
+    pred_choice = np.zeros(n, dtype=np.int64)
+    done = np.zeros(n, dtype=bool)
+    label[graph.start] = departure
+    heap = [(departure + h[graph.start], graph.start)]
+    expanded = 0
+    end = graph.end
+    report = progress or (lambda *a: None)
+    every = max(1, n // 50)
+    report("route search", 0, n)
+    heappop, heappush = heapq.heappop, heapq.heappush
+    while heap:
+        _, u = heappop(heap)
+        if done[u]:
+            continue
+        done[u] = True
+        expanded += 1
+        if expanded % every == 0:
+            report("route search", expanded, n)
+        if u == end:
+            break
+        lo, hi = indptr[u], indptr[u + 1]
+        if lo == hi:
+            continue
+        edges = np.arange(lo, hi)
+        heads = indices[lo:hi]
+        open_ = ~done[heads]
+        if not open_.all():
+            edges, heads = edges[open_], heads[open_]
+            if edges.size == 0:
+                continue
+        t_dep = np.empty((edges.size, w))
+        t_dep[:] = label[u] + offsets
+        travel, choice = _evaluate(edge_time, edges, t_dep)
+        arrive = t_dep + travel
+        k = np.argmin(arrive, axis=1) if w > 1 else np.zeros(edges.size, dtype=np.int64)
+        rows = np.arange(edges.size)
+        best = arrive[rows, k]
+        better = best < label[heads]
+        if not better.any():
+            continue
+        tt = travel[rows, k]
+        fast = length[edges] > max_speed * tt * (1 + 1e-9)
+        if fast.any():
+            e = int(edges[np.flatnonzero(fast)[0]])
+            raise InputError(f"edge {e} is sailed at {length[e] / tt[np.flatnonzero(fast)[0]]:.6g} m/s over ground, "
+                             f"faster than max_speed = {max_speed:.6g} m/s: the A* heuristic would not be admissible")
+        idx = np.flatnonzero(better)
+        v = heads[idx]
+        bv = best[idx]
+        label[v] = bv
+        pred[v] = edges[idx]
+        pred_wait[v] = offsets[k[idx]]
+        pred_choice[v] = choice[idx, k[idx]]
+        for f, node in zip((bv + h[v]).tolist(), v.tolist(), strict=True):
+            heappush(heap, (f, node))
+    report("route search", n, n)
+    reached = int(np.isfinite(label).sum())
+    if not np.isfinite(label[end]):
+        raise _no_route(graph, label, done, edge_time, offsets, departure, horizon, wait_step, reached)
+    return _trace(graph, pred, pred_wait, pred_choice, label, expanded, departure, reached)
+
+
+def _trace(graph, pred, pred_wait, pred_choice, label, expanded, departure, reached) -> SearchResult:
+    edges = []
+    node = graph.end
+    while node != graph.start:
+        e = pred[node]
+        edges.append(e)
+        node = graph.tail[e]
+    edges = np.array(edges[::-1], dtype=np.int64)
+    heads = graph.indices[edges]
+    nodes = np.concatenate([[graph.start], heads])
+    arrive = label[heads]
+    wait = pred_wait[heads]
+    depart = label[nodes[:-1]] + wait
+    return SearchResult(nodes=nodes, edges=edges, depart=depart, arrive=arrive, wait=wait,
+                        choice=pred_choice[heads], expanded=expanded, departure=departure, reached=reached)
+
+
+def _no_route(graph, label, done, edge_time, offsets, departure, horizon, wait_step, reached) -> NoRouteError:
+    reached_mask = np.isfinite(label)
+    frontier = np.flatnonzero(reached_mask[graph.tail] & ~reached_mask[graph.indices])
+    msg = (f"no route from node {graph.start} to node {graph.end} departing at t = {departure:g} s: "
+           f"the search reached {reached} of {graph.n_nodes} nodes; {frontier.size} edges leading on from them "
+           f"were closed at every departure tried (waits up to {offsets[-1]:g} s)")
+    opens_at = opens_edge = None
+    if horizon is not None and frontier.size:
+        step = float(wait_step) if wait_step else 3600.0
+        tail_label = label[graph.tail[frontier]]
+        start = float(tail_label.min())
+        times = np.arange(start, float(horizon) + step * 1e-9, step)
+        for chunk in np.array_split(times, max(1, times.size // 64)):
+            t_dep = np.maximum(tail_label[:, None], chunk[None, :])
+            travel, _ = _evaluate(edge_time, frontier, np.ascontiguousarray(t_dep))
+            ok = np.isfinite(travel)
+            if ok.any():
+                col = int(np.flatnonzero(ok.any(axis=0))[0])
+                row = int(np.flatnonzero(ok[:, col])[0])
+                opens_at, opens_edge = float(t_dep[row, col]), int(frontier[row])
+                break
+        if opens_at is None:
+            msg += f"; none of them opens before the horizon t = {float(horizon):g} s"
+        else:
+            msg += (f"; the first to open is edge {opens_edge} (node {int(graph.tail[opens_edge])} -> "
+                    f"{int(graph.indices[opens_edge])}) at t = {opens_at:g} s: allow waits up to "
+                    f"{opens_at - float(label[graph.tail[opens_edge]]):g} s or depart later")
+    elif frontier.size == 0:
+        msg = (f"no route from node {graph.start} to node {graph.end}: the graph does not connect them "
+               f"(the search reached {reached} of {graph.n_nodes} nodes and no edge leads on)")
+    return NoRouteError(msg, reached=reached, blocked_edges=frontier, opens_at=opens_at, opens_edge=opens_edge)
