@@ -129,10 +129,11 @@ def _evaluate(edge_time, edges, t_dep):
     if travel.shape != t_dep.shape:
         travel = np.broadcast_to(travel, t_dep.shape)
     choice = np.broadcast_to(np.asarray(choice), t_dep.shape)
-    if np.any(np.isnan(travel)) or np.any(travel < 0):
-        bad = int(np.flatnonzero(np.isnan(travel).any(axis=1) | (travel < 0).any(axis=1))[0])
-        raise InputError(f"edge_time returned a travel time of {travel[bad].min()!r} s for edge {int(edges[bad])}; "
-                         "expected >= 0 s, or inf for a closed edge")
+    wrong = np.isnan(travel) | (travel < 0)
+    if wrong.any():
+        row, col = (int(v[0]) for v in np.nonzero(wrong))
+        raise InputError(f"edge_time returned a travel time of {float(travel[row, col])} s for edge {int(edges[row])} "
+                         f"departed at t = {float(t_dep[row, col]):g} s; expected >= 0 s, or inf for a closed edge")
     return travel, choice
 
 
