@@ -7,8 +7,9 @@ Loading it takes a few seconds and about 1 GB of memory, once per process, on fi
 An edge (a geodesic) is tested against the raster in two stages. First it is sampled every 0.2° against a
 *coarse* mask (0.25° blocks holding any land, dilated by one block): a segment whose samples all fall in clear
 dilated blocks cannot touch land, because every point of it lies within one block of a sample. Only the edges
-that fail this go to the second stage, sampled every half raster cell (1/240°) against the raster itself; a cut
-across the corner of a single land cell can slip between two samples (< 0.5 km of land).
+that fail this go to the second stage, sampled every quarter raster cell (1/480°, ≈ 230 m in latitude) against
+the raster itself; only a cut across the corner of a land cell shorter than that spacing can slip between two
+samples.
 
 Polygons are lists of (lat, lon) vertices [deg] joined by straight lines in the lat/lon plane (they must not
 straddle the ±180° meridian). An edge crosses one if a piece of it intersects a side or it starts inside.
@@ -26,8 +27,8 @@ from ..voyage._route import GEOD
 #: coarse block size of the land screen [raster cells of 1/120°] and its spacing of samples [deg]
 _BLOCK = 30
 _COARSE_STEP = 0.2
-#: spacing of the fine samples against the raster [deg]: half a cell
-_FINE_STEP = 1.0 / 240.0
+#: spacing of the fine samples against the raster [deg]: a quarter of a cell
+_FINE_STEP = 1.0 / 480.0
 
 
 @lru_cache(maxsize=1)
