@@ -129,18 +129,20 @@ def corridor_graph(start, end, *, spacing_nm: float, width_nm: float, stencil: i
     tail = np.broadcast_to(np.arange(kept.size)[:, None], ok.shape)[ok]
     head = head[ok]
     nlat, nlon = lat[kept], lon[kept]
-    if mask is not None or zones:
-        bad = edges_blocked(mask is not None and mask.globe, (mask.polygons if mask is not None else ()) + zones,
-                            nlat[tail], nlon[tail], nlat[head], nlon[head])
-        tail, head = tail[~bad], head[~bad]
-    order, indptr = csr_from_pairs(kept.size, tail, head)
-    tail, head = tail[order], head[order]
     az12, _, length = GEOD.inv(nlon[tail], nlat[tail], nlon[head], nlat[head])
     mlon, mlat, mback = GEOD.fwd(nlon[tail], nlat[tail], az12, 0.5 * np.asarray(length))
-    heading = heading_from_course_deg(np.asarray(mback) + 180.0)
+    per_edge = [np.asarray(v, dtype=float) for v in (length, mlat, mlon, mback)]
+    if mask is not None or zones:
+        bad = edges_blocked(mask is not None and mask.globe, (mask.polygons if mask is not None else ()) + zones,
+                            nlat[tail], nlon[tail], nlat[head], nlon[head], mid=(per_edge[1], per_edge[2]))
+        tail, head = tail[~bad], head[~bad]
+        per_edge = [v[~bad] for v in per_edge]
+    order, indptr = csr_from_pairs(kept.size, tail, head)
+    head = head[order]
+    length, mlat, mlon, mback = (v[order] for v in per_edge)
+    heading = heading_from_course_deg(mback + 180.0)
     _, _, to_end = GEOD.inv(nlon, nlat, np.full(kept.size, lon1), np.full(kept.size, lat1))
-    return Graph(lat=nlat, lon=nlon, indptr=indptr, indices=head, length=np.asarray(length, dtype=float),
-                 heading=heading, mid_lat=np.asarray(mlat, dtype=float),
-                 mid_lon=(np.asarray(mlon, dtype=float) + 180.0) % 360.0 - 180.0,
+    return Graph(lat=nlat, lon=nlon, indptr=indptr, indices=head, length=length, heading=heading, mid_lat=mlat,
+                 mid_lon=(mlon + 180.0) % 360.0 - 180.0,
                  start=grid[0, n_side], end=grid[n_along, n_side], geographic=True,
                  to_end=np.asarray(to_end, dtype=float), node_ij=np.stack([ki, kj - n_side], axis=1))

@@ -4,9 +4,11 @@ The land mask is the GLOBE 1-km dataset shipped by the PyPI package `global-land
 <https://github.com/toddkarin/global-land-mask>`_ (a 1/120° ≈ 0.93 km lat/lon raster; lakes count as land).
 Loading it takes a few seconds and about 1 GB of memory, once per process, on first use.
 
-An edge (a geodesic) is tested against the raster in two stages. First it is sampled every 0.2° against a
-*coarse* mask (0.25° blocks holding any land, dilated by one block): a segment whose samples all fall in clear
-dilated blocks cannot touch land, because every point of it lies within one block of a sample. Only the edges
+An edge (a geodesic) is tested against the raster in two stages. First the two chords tail → geodesic midpoint →
+head are sampled every 0.2° (in latitude and in longitude) against a *coarse* mask (0.25° blocks holding any land,
+dilated by one block): an edge whose samples all fall in clear dilated blocks cannot touch land, because every
+point of the geodesic lies within one block of a sample (edges bending away from their chords by more than
+0.04° — a quarter of the midpoint's offset from the straight chord — skip this stage). Only the edges
 that fail this go to the second stage, sampled every quarter raster cell (1/480°, ≈ 230 m in latitude) against
 the raster itself; only a cut across the corner of a land cell shorter than that spacing can slip between two
 samples.
@@ -194,35 +196,64 @@ def _resample(lat, lon, step, budget=2_000_000):
             yield rows, la[:, k] * (1 - f) + la[:, k + 1] * f, lo[:, k] * (1 - f) + lo[:, k + 1] * f
 
 
-def edges_blocked(globe: bool, polys, lat0, lon0, lat1, lon1) -> np.ndarray:
-    """Whether each geodesic edge touches the raster's land (if ``globe``) or one of ``polys``; bool (n,)."""
+def _unwrap(lon, ref):
+    """Longitudes shifted by whole turns to within 180° of ``ref``."""
+    return ref + np.mod(lon - ref + 180.0, 360.0) - 180.0
+
+
+def _coarse_lines(lat0, lon0, lat1, lon1, mid):
+    """Three-point polylines (tail, geodesic midpoint, head), unwrapped, and how far the geodesic may stray [deg]."""
+    if mid is None:
+        az, _, dist = GEOD.inv(lon0, lat0, lon1, lat1)
+        mlon, mlat, _ = GEOD.fwd(lon0, lat0, az, 0.5 * np.asarray(dist))
+    else:
+        mlat, mlon = mid
+    lat = np.stack([lat0, np.asarray(mlat, dtype=float), lat1], axis=1)
+    lon = np.stack([lon0, _unwrap(np.asarray(mlon, dtype=float), lon0), _unwrap(lon1, lon0)], axis=1)
+    # the geodesic is close to a parabola in (lat, lon): off the two chords by about a quarter of its midpoint's
+    # offset from the straight chord
+    stray = 0.25 * np.maximum(np.abs(lat[:, 1] - 0.5 * (lat[:, 0] + lat[:, 2])),
+                              np.abs(lon[:, 1] - 0.5 * (lon[:, 0] + lon[:, 2])))
+    return lat, lon, stray
+
+
+def edges_blocked(globe: bool, polys, lat0, lon0, lat1, lon1, mid=None) -> np.ndarray:
+    """Whether each geodesic edge touches the raster's land (if ``globe``) or one of ``polys``; bool (n,).
+
+    ``mid`` = (lat, lon) of the edges' geodesic midpoints [deg], if already known.
+    """
     lat0, lon0, lat1, lon1 = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (lat0, lon0, lat1, lon1))
     n = lat0.size
     blocked = np.zeros(n, dtype=bool)
-    if n == 0:
+    if n == 0 or not (globe or polys):
         return blocked
-    lat, lon = _geodesic_pieces(lat0, lon0, lat1, lon1)
+    lat, lon, stray = _coarse_lines(lat0, lon0, lat1, lon1, mid)
+    # edges bending more than the coarse screen's margin (0.25° block − 0.2° step) go to the fine test directly
+    bent = stray > 0.8 * (_BLOCK / 120.0 - _COARSE_STEP)
     if globe:
         ocean, coarse = _globe()
-        suspect = np.zeros(n, dtype=bool)
+        suspect = bent.copy()
         for rows, la, lo in _resample(lat, lon, _COARSE_STEP):
             i, j = _raster_index(la, lo, *coarse.shape)
-            suspect[rows] = coarse[i, j].any(axis=1)
+            suspect[rows] |= coarse[i, j].any(axis=1)
         idx = np.flatnonzero(suspect)
         if idx.size:
-            for rows, la, lo in _resample(lat[idx], lon[idx], _FINE_STEP):
+            flat, flon = _geodesic_pieces(lat0[idx], lon0[idx], lat1[idx], lon1[idx])
+            for rows, la, lo in _resample(flat, flon, _FINE_STEP):
                 i, j = _raster_index(la, lo, *ocean.shape)
                 blocked[idx[rows]] = ~ocean[i, j].all(axis=1)
     for poly in polys:
-        lo_min, lo_max = poly[:, 1].min(), poly[:, 1].max()
-        la_min, la_max = poly[:, 0].min(), poly[:, 0].max()
+        margin = stray + 1e-9
         near = _near(lon, poly)
-        cand = np.flatnonzero(~blocked & (lat.max(axis=1) >= la_min) & (lat.min(axis=1) <= la_max)
-                              & (near.max(axis=1) >= lo_min - 1e-9) & (near.min(axis=1) <= lo_max + 1e-9))
+        cand = np.flatnonzero(~blocked & (lat.max(axis=1) + margin >= poly[:, 0].min())
+                              & (lat.min(axis=1) - margin <= poly[:, 0].max())
+                              & (near.max(axis=1) + margin >= poly[:, 1].min())
+                              & (near.min(axis=1) - margin <= poly[:, 1].max()))
         if cand.size == 0:
             continue
+        plat, plon = _geodesic_pieces(lat0[cand], lon0[cand], lat1[cand], lon1[cand])
         hit = np.zeros(cand.size, dtype=bool)
-        for k in range(lat.shape[1] - 1):
-            hit |= _segments_cross(poly, lat[cand, k], lon[cand, k], lat[cand, k + 1], lon[cand, k + 1])
+        for k in range(plat.shape[1] - 1):
+            hit |= _segments_cross(poly, plat[:, k], plon[:, k], plat[:, k + 1], plon[:, k + 1])
         blocked[cand[hit]] = True
     return blocked

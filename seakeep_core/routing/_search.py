@@ -80,6 +80,8 @@ class SearchResult:
         Departure time from the start node [s].
     reached : int
         Nodes with a finite label when the search stopped.
+    calls : int
+        Calls of the edge model.
     """
 
     nodes: np.ndarray = attrs.field(converter=_frozen)
@@ -91,6 +93,7 @@ class SearchResult:
     expanded: int
     departure: float = 0.0
     reached: int = 0
+    calls: int = 0
 
     @property
     def arrival(self) -> float:
@@ -124,22 +127,206 @@ def _offsets(wait_step, max_wait) -> np.ndarray:
 
 
 def _evaluate(edge_time, edges, t_dep):
+    """Call the edge model; travel times as a float array shaped like ``t_dep``, the choice as returned."""
     travel, choice = edge_time(edges, t_dep)
     travel = np.asarray(travel, dtype=float)
     if travel.shape != t_dep.shape:
         travel = np.broadcast_to(travel, t_dep.shape)
-    choice = np.broadcast_to(np.asarray(choice), t_dep.shape)
-    wrong = np.isnan(travel) | (travel < 0)
-    if wrong.any():
-        row, col = (int(v[0]) for v in np.nonzero(wrong))
+    if not (travel >= 0).all():  # NaN or negative
+        row, col = (int(v[0]) for v in np.nonzero(~(travel >= 0)))
         raise InputError(f"edge_time returned a travel time of {float(travel[row, col])} s for edge {int(edges[row])} "
                          f"departed at t = {float(t_dep[row, col]):g} s; expected >= 0 s, or inf for a closed edge")
     return travel, choice
 
 
+def _picked(choice, rows, cols, shape) -> np.ndarray:
+    """The model's choice at (rows, cols) of an array broadcastable to ``shape``."""
+    choice = np.asarray(choice)
+    if choice.shape != shape:
+        choice = np.broadcast_to(choice, shape)
+    return choice[rows, cols]
+
+
+class _Search:
+    """Labels, predecessors and the heap of one search; :meth:`relax` evaluates and relaxes a set of edges."""
+
+    def __init__(self, graph, departure, edge_time, offsets, max_speed, heuristic):
+        n = graph.n_nodes
+        self.graph, self.edge_time, self.offsets, self.max_speed = graph, edge_time, offsets, max_speed
+        self.h = graph.to_end / max_speed if heuristic else np.zeros(n)
+        self.label = np.full(n, np.inf)
+        self.pred = np.full(n, -1, dtype=np.int64)
+        self.pred_wait = np.zeros(n)
+        self.pred_choice = np.zeros(n, dtype=np.int64)
+        self.done = np.zeros(n, dtype=bool)
+        self.label[graph.start] = departure
+        self.min_time = graph.length / max_speed  # no edge is sailed faster
+        self.calls = 0
+        degree = int(np.diff(graph.indptr).max(initial=1))
+        self.offset_rows = np.tile(offsets, (degree, 1))  # t_dep = label + offset_rows[:m] for one tail
+
+    def relax(self, tail_label, edges, heads, unique_heads: bool, bound=np.inf):
+        """Evaluate ``edges`` departed from tails labelled ``tail_label`` (scalar or per edge); improve heads.
+
+        Edges that cannot improve their head (even at ``max_speed``), or whose head cannot then beat ``bound`` (the
+        end's label, with the heuristic), are not evaluated. Returns the (node, key) pairs improved.
+        """
+        label, h = self.label, self.h
+        reach = tail_label + self.min_time[edges]
+        useful = (reach < label[heads]) & (reach + h[heads] < bound)
+        if not useful.all():
+            edges, heads = edges[useful], heads[useful]
+            if np.ndim(tail_label):
+                tail_label = tail_label[useful]
+            if edges.size == 0:
+                return None
+        m, w = edges.size, self.offsets.size
+        if np.ndim(tail_label):
+            t_dep = tail_label[:, None] + self.offsets
+        elif m <= self.offset_rows.shape[0]:
+            t_dep = self.offset_rows[:m] + tail_label
+        else:
+            t_dep = np.add.outer(np.full(m, tail_label), self.offsets)
+        travel, choice = _evaluate(self.edge_time, edges, t_dep)
+        self.calls += 1
+        arrive = t_dep + travel
+        if w > 1:
+            k = arrive.argmin(axis=1)
+            best = arrive[np.arange(m), k]
+        else:
+            k = np.zeros(m, dtype=np.int64)
+            best = arrive[:, 0]
+        if not unique_heads:  # keep the earliest arrival per head
+            order = np.lexsort((best, heads))
+            first = np.ones(m, dtype=bool)
+            first[1:] = heads[order][1:] != heads[order][:-1]
+            keep = order[first]
+        else:
+            keep = slice(None)
+        idx = np.arange(m)[keep]
+        idx = idx[best[idx] < label[heads[idx]]]
+        if idx.size == 0:
+            return None
+        ki = k[idx]
+        e_idx = edges[idx]
+        tt = travel[idx, ki]
+        fast = self.graph.length[e_idx] > self.max_speed * tt * (1 + 1e-9)
+        if fast.any():
+            f0 = int(np.flatnonzero(fast)[0])
+            raise InputError(f"edge {int(e_idx[f0])} is sailed at {self.graph.length[e_idx[f0]] / tt[f0]:.6g} m/s over "
+                             f"ground, faster than max_speed = {self.max_speed:.6g} m/s: the A* heuristic and the "
+                             "search's pruning assume no edge is faster")
+        v = heads[idx]
+        bv = best[idx]
+        label[v] = bv
+        self.pred[v] = e_idx
+        self.pred_wait[v] = self.offsets[ki]
+        self.pred_choice[v] = _picked(choice, idx, ki, t_dep.shape)
+        return v, bv
+
+
+def _one_at_a_time(s: _Search, report, every) -> int:
+    """Label-setting A* (or Dijkstra with h = 0): expand the node of least label + h, one per model call."""
+    graph, label, done, h = s.graph, s.label, s.done, s.h
+    start, end = graph.start, graph.end
+    heap = [(label[start] + h[start], start)]
+    heappop, heappush = heapq.heappop, heapq.heappush
+    ptr = graph.indptr.tolist()
+    indices = graph.indices
+    all_edges = np.arange(graph.n_edges)
+    expanded = 0
+    while heap:
+        _, u = heappop(heap)
+        if done[u]:
+            continue
+        done[u] = True
+        expanded += 1
+        if expanded % every == 0:
+            report("route search", expanded, graph.n_nodes)
+        if u == end:
+            break
+        lo, hi = ptr[u], ptr[u + 1]
+        if lo == hi:
+            continue
+        heads = indices[lo:hi]
+        open_ = ~done[heads]
+        edges = all_edges[lo:hi]
+        if not open_.all():
+            edges, heads = edges[open_], heads[open_]
+            if edges.size == 0:
+                continue
+        out = s.relax(label[u], edges, heads, unique_heads=True)
+        if out is not None:
+            v, bv = out
+            for f, node in zip((bv + h[v]).tolist(), v.tolist(), strict=True):
+                heappush(heap, (f, node))
+    return expanded
+
+
+def _batched(s: _Search, report, every, max_edges: int = 50_000) -> int:
+    """Label-setting in time windows: every node labelled within δ of the least label is final at once.
+
+    δ = the shortest possible edge time (min length / max_speed): a node x with label < L_min + δ cannot be
+    improved through any other unfinished node y (that path arrives at >= label[y] + δ >= L_min + δ). All such
+    nodes are expanded together in one edge-model call, which returns the same labels as Dijkstra in far fewer
+    calls. With the heuristic, once the end is labelled, nodes and edges that cannot beat its label
+    (label + h >= label[end]) are pruned.
+    """
+    graph, label, done, h = s.graph, s.label, s.done, s.h
+    start, end = graph.start, graph.end
+    delta = float(s.min_time.min()) if graph.n_edges else 0.0
+    heap = [(label[start], start)]
+    heappop, heappush = heapq.heappop, heapq.heappush
+    indptr, indices = graph.indptr, graph.indices
+    expanded = 0
+    while heap:
+        key, u = heappop(heap)
+        if done[u]:
+            continue
+        limit = key + delta
+        batch = [u]
+        done[u] = True
+        while heap and heap[0][0] < limit:
+            _, y = heappop(heap)
+            if not done[y]:
+                done[y] = True
+                batch.append(y)
+        before = expanded
+        expanded += len(batch)
+        if expanded // every > before // every:
+            report("route search", expanded, graph.n_nodes)
+        if done[end]:
+            break
+        nodes = np.array(batch, dtype=np.int64)
+        bound = label[end]
+        if np.isfinite(bound):
+            nodes = nodes[label[nodes] + h[nodes] < bound]
+        counts = indptr[nodes + 1] - indptr[nodes]
+        nodes, counts = nodes[counts > 0], counts[counts > 0]
+        if nodes.size == 0:
+            continue
+        # the out-edges of every node of the batch, in chunks of about max_edges
+        for part in np.array_split(np.arange(nodes.size), max(1, int(counts.sum()) // max_edges)):
+            tails, deg = nodes[part], counts[part]
+            first = np.repeat(indptr[tails] - (np.cumsum(deg) - deg), deg)
+            edges = np.arange(int(deg.sum())) + first
+            heads = indices[edges]
+            tail_of = np.repeat(tails, deg)
+            open_ = ~done[heads]
+            edges, heads, tail_of = edges[open_], heads[open_], tail_of[open_]
+            if edges.size == 0:
+                continue
+            out = s.relax(label[tail_of], edges, heads, unique_heads=False, bound=label[end])
+            if out is not None:
+                v, bv = out
+                for f, node in zip(bv.tolist(), v.tolist(), strict=True):
+                    heappush(heap, (f, node))
+    return expanded
+
+
 def earliest_arrival(graph: Graph, departure: float, edge_time: Callable, *, max_speed: float,
                      wait_step: float | None = None, max_wait: float = 0.0, heuristic: bool = True,
-                     horizon: float | None = None, progress=None) -> SearchResult:
+                     batch: bool = False, horizon: float | None = None, progress=None) -> SearchResult:
     """Earliest arrival at ``graph.end`` leaving ``graph.start`` at ``departure``, through a time-dependent graph.
 
     Parameters
@@ -152,14 +339,20 @@ def earliest_arrival(graph: Graph, departure: float, edge_time: Callable, *, max
         ``edge_time(edge_ids, t_depart) -> (travel_time, choice)``: ``edge_ids`` an (m,) int array,
         ``t_depart`` an (m, w) float array of departure times [s]; returns the travel times [s] (same shape,
         ``inf`` where the edge is closed at that time) and an int array of the model's choice (e.g. the
-        speed index), same shape.
+        speed index), same shape (or broadcastable to it).
     max_speed : float
         An upper bound of the speed over ground on every edge [m/s] (length / travel time); the heuristic
         divides the remaining distance by it. Exceeding it raises :class:`InputError`.
     wait_step, max_wait : float
         Waits tried at each node [s]: 0, wait_step, …, up to max_wait. ``max_wait = 0`` (default): no waiting.
     heuristic : bool
-        True: A*. False: plain time-dependent Dijkstra (same result, more nodes expanded).
+        True: A* (with ``batch``: pruning against the end's label). False: plain time-dependent Dijkstra (same
+        result, more nodes expanded).
+    batch : bool
+        False (default): one node per edge-model call, in A*/Dijkstra order. True: label-setting in time
+        windows — all nodes within the shortest possible edge time of the least label are final together and
+        expanded in one call (same arrival; far fewer, larger calls: faster when a call costs more than its
+        rows, as a seakeeping table lookup does).
     horizon : float, optional
         If the end cannot be reached, probe the closed frontier edges at departures up to this time [s] (in
         steps of ``wait_step``, or 1 h) to report when the first one opens.
@@ -185,76 +378,20 @@ def earliest_arrival(graph: Graph, departure: float, edge_time: Callable, *, max
     if not np.isfinite(max_speed) or max_speed <= 0:
         raise InputError(f"max_speed must be a speed > 0 m/s, got {max_speed!r}")
     offsets = _offsets(wait_step, max_wait)
-    w = offsets.size
     n = graph.n_nodes
-    indptr, indices, length = graph.indptr, graph.indices, graph.length
-    h = graph.to_end / max_speed if heuristic else np.zeros(n)
-    label = np.full(n, np.inf)
-    pred = np.full(n, -1, dtype=np.int64)
-    pred_wait = np.zeros(n)
-    pred_choice = np.zeros(n, dtype=np.int64)
-    done = np.zeros(n, dtype=bool)
-    label[graph.start] = departure
-    heap = [(departure + h[graph.start], graph.start)]
-    expanded = 0
-    end = graph.end
+    s = _Search(graph, departure, edge_time, offsets, max_speed, heuristic)
     report = progress or (lambda *a: None)
     every = max(1, n // 50)
     report("route search", 0, n)
-    heappop, heappush = heapq.heappop, heapq.heappush
-    while heap:
-        _, u = heappop(heap)
-        if done[u]:
-            continue
-        done[u] = True
-        expanded += 1
-        if expanded % every == 0:
-            report("route search", expanded, n)
-        if u == end:
-            break
-        lo, hi = indptr[u], indptr[u + 1]
-        if lo == hi:
-            continue
-        edges = np.arange(lo, hi)
-        heads = indices[lo:hi]
-        open_ = ~done[heads]
-        if not open_.all():
-            edges, heads = edges[open_], heads[open_]
-            if edges.size == 0:
-                continue
-        t_dep = np.empty((edges.size, w))
-        t_dep[:] = label[u] + offsets
-        travel, choice = _evaluate(edge_time, edges, t_dep)
-        arrive = t_dep + travel
-        k = np.argmin(arrive, axis=1) if w > 1 else np.zeros(edges.size, dtype=np.int64)
-        rows = np.arange(edges.size)
-        best = arrive[rows, k]
-        better = best < label[heads]
-        if not better.any():
-            continue
-        tt = travel[rows, k]
-        fast = length[edges] > max_speed * tt * (1 + 1e-9)
-        if fast.any():
-            e = int(edges[np.flatnonzero(fast)[0]])
-            raise InputError(f"edge {e} is sailed at {length[e] / tt[np.flatnonzero(fast)[0]]:.6g} m/s over ground, "
-                             f"faster than max_speed = {max_speed:.6g} m/s: the A* heuristic would not be admissible")
-        idx = np.flatnonzero(better)
-        v = heads[idx]
-        bv = best[idx]
-        label[v] = bv
-        pred[v] = edges[idx]
-        pred_wait[v] = offsets[k[idx]]
-        pred_choice[v] = choice[idx, k[idx]]
-        for f, node in zip((bv + h[v]).tolist(), v.tolist(), strict=True):
-            heappush(heap, (f, node))
+    expanded = (_batched if batch else _one_at_a_time)(s, report, every)
     report("route search", n, n)
-    reached = int(np.isfinite(label).sum())
-    if not np.isfinite(label[end]):
-        raise _no_route(graph, label, done, edge_time, offsets, departure, horizon, wait_step, reached)
-    return _trace(graph, pred, pred_wait, pred_choice, label, expanded, departure, reached)
+    reached = int(np.isfinite(s.label).sum())
+    if not np.isfinite(s.label[graph.end]):
+        raise _no_route(graph, s.label, s.done, edge_time, offsets, departure, horizon, wait_step, reached)
+    return _trace(graph, s.pred, s.pred_wait, s.pred_choice, s.label, expanded, departure, reached, s.calls)
 
 
-def _trace(graph, pred, pred_wait, pred_choice, label, expanded, departure, reached) -> SearchResult:
+def _trace(graph, pred, pred_wait, pred_choice, label, expanded, departure, reached, calls) -> SearchResult:
     edges = []
     node = graph.end
     while node != graph.start:
@@ -268,7 +405,8 @@ def _trace(graph, pred, pred_wait, pred_choice, label, expanded, departure, reac
     wait = pred_wait[heads]
     depart = label[nodes[:-1]] + wait
     return SearchResult(nodes=nodes, edges=edges, depart=depart, arrive=arrive, wait=wait,
-                        choice=pred_choice[heads], expanded=expanded, departure=departure, reached=reached)
+                        choice=pred_choice[heads], expanded=expanded, departure=departure, reached=reached,
+                        calls=calls)
 
 
 def _no_route(graph, label, done, edge_time, offsets, departure, horizon, wait_step, reached) -> NoRouteError:

@@ -49,7 +49,8 @@ def test_zermelo_linear_shear_converges_from_above(current_model):
     Source: the exact optimum T* = 3.055707 (analytic extremals, decision-layer.md §1.3, computed independently
     of this code). The graph time is >= T* for every stencil, decreases as the stencil grows 8 -> 16 -> 32 -> 48,
     and is within 0.5 % of T* at 32 directions. The reference measured +4.233 %, +1.223 %, +0.478 % at h = 0.1 with
-    its own lattice Dijkstra; we match those to 0.01 percentage point.
+    its own lattice Dijkstra; we match those to 0.01 percentage point. The batched search gives the same times
+    (1e-12).
     """
     x, y = _grid(0.0, 4.0, -0.3, 1.2, 0.1)
     times = {}
@@ -57,6 +58,8 @@ def test_zermelo_linear_shear_converges_from_above(current_model):
         g = planar_graph(x, y, start=(0.0, 0.0), end=(4.0, 0.0), stencil=stencil)
         model = current_model(g, 1.0, lambda px, py: (py, np.zeros_like(py)))
         times[stencil] = earliest_arrival(g, 0.0, model, max_speed=1.0 + 1.2).arrival
+        batched = earliest_arrival(g, 0.0, model, max_speed=1.0 + 1.2, batch=True)
+        assert batched.arrival == pytest.approx(times[stencil], rel=1e-12)
     excess = {k: (t / T_ZERMELO - 1) * 100 for k, t in times.items()}
     assert all(v > 0 for v in excess.values())
     assert excess[8] > excess[16] > excess[32] > excess[48]
@@ -128,18 +131,20 @@ def _band_model(graph, t1, band=((1.5, 2.5), 2.0)):
 
 @pytest.mark.parametrize(("t1", "expected", "waits"), [(0.0, 4.0, False), (3.0, 5.5, True), (3.25, 5.75, True),
                                                       (4.0, 6.0, False), (5.0, 6.0, False)])
-def test_band_closed_until_t1_wait_or_detour(t1, expected, waits):
+@pytest.mark.parametrize("batch", [False, True])
+def test_band_closed_until_t1_wait_or_detour(t1, expected, waits, batch):
     """A band x in (1.5, 2.5), y < 2 (the whole width below y = 2) closed to edges departed before t1; speed 1,
     (0, 0) -> (4, 0), 48 directions, h = 0.5, waits in steps of 0.25 up to 10.
 
     Source: closed form min(wait-then-straight, detour). Any path through the band starts a band-cutting edge at
     t >= t1 from x <= 1.5: T >= t1 + 2.5, reached by waiting at (1.5, 0) (t1 − 1.5 is a multiple of the wait
     step); any path around it is >= the Euclidean detour over the corners (1.5, 2), (2.5, 2): 2·2.5 + 1 = 6,
-    which the 48-stencil holds exactly ((3, 4) hops). Tolerance 1e-12; a wait happens iff waiting wins.
+    which the 48-stencil holds exactly ((3, 4) hops). Tolerance 1e-12; a wait happens iff waiting wins. Both the
+    one-node-at-a-time and the batched search.
     """
     x, y = _grid(0.0, 4.0, -1.0, 3.0, 0.5)
     g = planar_graph(x, y, start=(0.0, 0.0), end=(4.0, 0.0), stencil=48)
-    r = earliest_arrival(g, 0.0, _band_model(g, t1), max_speed=1.0, wait_step=0.25, max_wait=10.0)
+    r = earliest_arrival(g, 0.0, _band_model(g, t1), max_speed=1.0, wait_step=0.25, max_wait=10.0, batch=batch)
     assert r.arrival == pytest.approx(expected, abs=1e-12)
     assert (r.total_wait > 0) == waits
     if waits:

@@ -38,12 +38,14 @@ def _random_model(graph, seed, closures=True):
 @given(seed=st.integers(0, 2**32 - 1), stencil=st.sampled_from([8, 16, 32]),
        wait=st.sampled_from([(None, 0.0), (0.5, 3.0)]))
 def test_astar_equals_dijkstra_on_random_fields(seed, stencil, wait):
-    """A* and plain Dijkstra (heuristic=False) on random time-dependent fields with closures and waits.
+    """A*, plain Dijkstra (heuristic=False) and the batched search on random time-dependent fields with closures
+    and waits.
 
     Source: label setting with a consistent heuristic computes the same labels as Dijkstra (the heuristic,
-    straight distance / max speed, never exceeds an edge's time). Same arrival to 1e-12 relative, A* expands no
-    more nodes, and the returned trace is consistent: arrive − depart is the model's travel time at the depart
-    time, depart = previous arrival + wait, the choice is the model's.
+    straight distance / max speed, never exceeds an edge's time), and so does the batched search (nodes within
+    the shortest edge time of the least label are final). Same arrival to 1e-12 relative, A* expands no more
+    nodes, the batched search makes fewer edge-model calls, and the returned trace is consistent: arrive − depart
+    is the model's travel time at the depart time, depart = previous arrival + wait, the choice is the model's.
     """
     x = np.arange(12.0)
     y = np.arange(9.0)
@@ -59,6 +61,11 @@ def test_astar_equals_dijkstra_on_random_fields(seed, stencil, wait):
     d = earliest_arrival(g, 1.0, model, max_speed=1.5, wait_step=step, max_wait=max_wait, heuristic=False)
     assert a.arrival == pytest.approx(d.arrival, rel=1e-12)
     assert a.expanded <= d.expanded
+    for heuristic in (True, False):
+        b = earliest_arrival(g, 1.0, model, max_speed=1.5, wait_step=step, max_wait=max_wait, heuristic=heuristic,
+                             batch=True)
+        assert b.arrival == pytest.approx(d.arrival, rel=1e-12)
+        assert b.calls < d.calls
     tt, choice = model(a.edges, a.depart[:, None])
     np.testing.assert_allclose(a.arrive - a.depart, tt[:, 0], rtol=1e-12)
     np.testing.assert_array_equal(a.choice, choice[:, 0])
@@ -73,7 +80,7 @@ def test_astar_equals_dijkstra_on_random_fields(seed, stencil, wait):
 @given(seed=st.integers(0, 2**32 - 1), stencil=st.sampled_from([8, 16, 32, 48]))
 def test_static_field_matches_scipy_dijkstra(seed, stencil):
     """Static random edge times: the arrival equals scipy.sparse.csgraph.dijkstra's distance (an independent
-    implementation) to 1e-12 relative, with and without the heuristic."""
+    implementation) to 1e-12 relative, with and without the heuristic, batched or not."""
     g = planar_graph(np.arange(10.0), np.arange(8.0), start=(1.0, 1.0), end=(8.0, 6.0), stencil=stencil)
     rng = np.random.default_rng(seed)
     tau = g.length / rng.uniform(0.2, 1.0, g.n_edges)
@@ -82,8 +89,8 @@ def test_static_field_matches_scipy_dijkstra(seed, stencil):
         return np.broadcast_to(tau[edges][:, None], t.shape), np.zeros(t.shape, dtype=np.int64)
 
     ref = dijkstra(csr_matrix((tau, g.indices, g.indptr), shape=(g.n_nodes, g.n_nodes)), indices=g.start)[g.end]
-    for heuristic in (True, False):
-        r = earliest_arrival(g, 0.0, edge_time, max_speed=1.0, heuristic=heuristic)
+    for heuristic, batch in ((True, False), (False, False), (True, True), (False, True)):
+        r = earliest_arrival(g, 0.0, edge_time, max_speed=1.0, heuristic=heuristic, batch=batch)
         assert r.arrival == pytest.approx(ref, rel=1e-12)
         assert tau[r.edges].sum() == pytest.approx(ref, rel=1e-12)
 

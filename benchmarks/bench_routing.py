@@ -1,0 +1,193 @@
+"""Benchmark of the routing search ``seakeep_core.routing.earliest_arrival`` (run on demand, not in CI).
+
+    python benchmarks/bench_routing.py [--repeat 3] [--spacing-nm 10] [--width-nm 840]
+
+Case (issue 13): a North-Atlantic corridor from off Ushant to off New York (≈ 2 700 nm; 10 nm grid, 840 nm wide:
+> 20 000 nodes), 32 directions, a synthetic 10-day 3-hourly forecast on a 1° grid (a moving storm over a 2–3 m
+background sea; Hs, Tp and wave direction), 5 speeds (8–16 kn), 10 responses, waits of 0–3 h in 1 h steps at
+every node. The edge model is a unit-Hs-table lookup like the polar machinery's: at the edge midpoint and the
+departure time, Hs, Tp and the direction are interpolated (bilinear in space, linear in time); the utilisation
+of each response is Hs² × table[Tp, relative heading, speed, response] (bilinear in Tp and relative heading);
+the edge is sailed at the largest of the 5 speeds whose maximum utilisation over the 10 responses is ≤ 1, and is
+closed if none is. (R2's real seakeeping edge model replaces this synthetic one once merged; the search cost is
+the same kind: one vectorised model call per expanded node.)
+
+Prints the graph build time (once per corridor, not per route), then the time per route, nodes expanded and
+edge-model calls of A* (one node per call), the batched search (``batch=True``: all nodes final within the
+shortest edge time expanded in one call, pruned by the heuristic once the end is labelled) and, in the same run,
+plain Dijkstra (``heuristic=False``), with the ratio to Dijkstra and the share of the time spent in the edge
+model. Goal: < 5 s per route on this 2-core machine.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import time
+
+import numpy as np
+
+from seakeep_core.conventions import KNOT
+from seakeep_core.routing import LandMask, corridor_graph, earliest_arrival
+
+START, END = (48.0, -6.5), (40.3, -69.0)
+SPEEDS_KN = np.array([8.0, 10.0, 12.0, 14.0, 16.0])
+
+
+def forecast(seed=0):
+    """A 10-day, 3-hourly forecast on a 1° grid: Hs [m], Tp [s], wave direction θ [rad, going-to, CCW from E]."""
+    lat = np.arange(30.0, 61.0, 1.0)
+    lon = np.arange(-80.0, 1.0, 1.0)
+    t = np.arange(81) * 3 * 3600.0
+    tt, la, lo = np.meshgrid(t, lat, lon, indexing="ij")
+    day = tt / 86400.0
+    background = 2.0 + 0.8 * np.sin(np.deg2rad(3 * lo) + 0.5 * day) * np.cos(np.deg2rad(4 * la))
+    storm_lat, storm_lon = 46.0 + 0.4 * day, -55.0 + 4.0 * day
+    storm = 6.0 * np.exp(-(((la - storm_lat) / 7.0) ** 2 + ((lo - storm_lon) / 9.0) ** 2))
+    hs = background + storm
+    tp = 6.0 + 1.6 * np.sqrt(hs)
+    theta = np.deg2rad(20.0) + 0.3 * np.sin(np.deg2rad(lo) + 0.3 * day)  # waves going ENE
+    return {"lat": lat, "lon": lon, "t": t, "hs": hs, "tp": tp, "cos": np.cos(theta), "sin": np.sin(theta)}
+
+
+def unit_table(seed=0):
+    """Utilisation per unit Hs² [1/m²] over (Tp, relative heading, speed, response): (12, 13, 5, 10)."""
+    rng = np.random.default_rng(seed)
+    tp = np.linspace(4.0, 20.0, 12)
+    beta = np.linspace(0.0, np.pi, 13)  # |wave direction − ship heading|: 0 following, π head seas
+    speed = SPEEDS_KN * KNOT
+    resonance = rng.uniform(7.0, 14.0, 10)  # a peak period per response
+    head = rng.uniform(0.3, 1.0, 10)  # head-sea weight per response
+    shape = np.exp(-(((tp[:, None] - resonance[None, :]) / 3.0) ** 2))  # (12, 10)
+    heading = (1.0 - head)[None, :] + head[None, :] * (0.5 - 0.5 * np.cos(beta))[:, None]  # (13, 10)
+    speedup = 0.4 + 1.2 * (speed / speed.max())  # (5,)
+    table = 0.06 * shape[:, None, None, :] * heading[None, :, None, :] * speedup[None, None, :, None]
+    return tp, beta, table
+
+
+class TableModel:
+    """The synthetic seakeeping edge model: ``edge_time(edges, t_depart) -> (travel time [s], speed index)``.
+
+    Per edge, the four forecast cells around its midpoint and their bilinear weights are found once; a call then
+    gathers the (time, corner) values of Hs, Tp and the direction vector in one indexing operation, interpolates
+    them with one ``einsum``, and reads the (Tp, relative heading) table the same way.
+    """
+
+    def __init__(self, graph, fc, table):
+        self.graph = graph
+        self.tp_axis, self.beta_axis, table = table
+        n_tp, n_beta, n_speed, n_resp = table.shape
+        self.shape = (n_resp, n_speed)
+        # rows (Tp, β) flattened; columns response-major so the max over responses reduces contiguous blocks
+        self.table = np.ascontiguousarray(table.transpose(0, 1, 3, 2)).reshape(n_tp * n_beta, n_resp * n_speed)
+        self.table_step = np.array([0, 1, n_beta, n_beta + 1])
+        self.n_beta = n_beta
+        self.speeds = SPEEDS_KN * KNOT
+        lat, lon = fc["lat"], fc["lon"]
+        fi = np.clip((graph.mid_lat - lat[0]) / (lat[1] - lat[0]), 0, lat.size - 1 - 1e-9)
+        fj = np.clip((graph.mid_lon - lon[0]) / (lon[1] - lon[0]), 0, lon.size - 1 - 1e-9)
+        i0, j0 = fi.astype(np.int64), fj.astype(np.int64)
+        wi, wj = fi - i0, fj - j0
+        base = i0 * lon.size + j0
+        self.corner = np.stack([base, base + 1, base + lon.size, base + lon.size + 1], axis=1)  # (n_edges, 4)
+        self.weight = np.stack([(1 - wi) * (1 - wj), (1 - wi) * wj, wi * (1 - wj), wi * wj], axis=1)
+        self.n_cells = lat.size * lon.size
+        self.n_times = fc["t"].size
+        fields = np.stack([fc["hs"], fc["tp"], fc["cos"], fc["sin"]], axis=-1)  # (time, lat, lon, 4)
+        # each step next to the following one, so one gather reads both ends of the time interval: (t·cell, 2, 4)
+        pair = np.stack([fields, np.concatenate([fields[1:], fields[-1:]])], axis=-2)
+        self.fields = pair.reshape(-1, 2, 4)
+        self.dt = fc["t"][1] - fc["t"][0]
+        self.cos_psi, self.sin_psi = np.cos(graph.heading), np.sin(graph.heading)
+        self.calls = 0
+        self.seconds = 0.0
+
+    def __call__(self, edges, t_depart):
+        t0 = time.perf_counter()
+        m, w = t_depart.shape
+        ft = np.clip(t_depart * (1.0 / self.dt), 0.0, self.n_times - 1 - 1e-9)  # (m, w)
+        k = ft.astype(np.int64)
+        a = ft - k
+        flat = (k * self.n_cells)[..., None] + self.corner[edges][:, None, :]  # (m, w, 4 corners)
+        # weights over (corner, time end): (m, w, 1, 8) @ values (m, w, 8, 4 fields)
+        wt = self.weight[edges][:, None, :, None] * np.stack([1.0 - a, a], axis=-1)[:, :, None, :]
+        val = np.matmul(wt.reshape(m, w, 1, 8), self.fields[flat].reshape(m, w, 8, 4))[:, :, 0, :]
+        hs, tp, c, s = val[..., 0], val[..., 1], val[..., 2], val[..., 3]
+        cos_beta = (c * self.cos_psi[edges][:, None] + s * self.sin_psi[edges][:, None]) / np.hypot(c, s)
+        fb = np.minimum(np.arccos(np.clip(cos_beta, -1.0, 1.0)) * ((self.n_beta - 1) / np.pi), self.n_beta - 1 - 1e-9)
+        tpa = self.tp_axis
+        fp = np.clip((tp - tpa[0]) * (1.0 / (tpa[1] - tpa[0])), 0.0, tpa.size - 1 - 1e-9)
+        p0, b0 = fp.astype(np.int64), fb.astype(np.int64)
+        wp, wb = fp - p0, fb - b0
+        w4 = (np.stack([1 - wp, wp], axis=-1)[..., :, None] * np.stack([1 - wb, wb], axis=-1)[..., None, :])
+        rows = (p0 * self.n_beta + b0)[..., None] + self.table_step  # (m, w, 4)
+        unit = np.matmul(w4.reshape(m, w, 1, 4), self.table[rows])  # (m, w, 1, responses × speeds)
+        # max over responses: responses moved to the leading axis, where numpy reduces fastest
+        worst = np.ascontiguousarray(unit.reshape(m * w, *self.shape).transpose(1, 0, 2)).max(axis=0)
+        util = (hs * hs)[..., None] * worst.reshape(m, w, -1)  # (m, w, 5 speeds)
+        choice = np.where(util <= 1.0, np.arange(util.shape[-1]), -1).max(axis=-1)
+        travel = self.graph.length[edges][:, None] / self.speeds[choice]
+        travel[choice < 0] = np.inf
+        self.calls += 1
+        self.seconds += time.perf_counter() - t0
+        return travel, choice
+
+
+def _best(fn, repeat):
+    best, out = np.inf, None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = fn()
+        best = min(best, time.perf_counter() - t0)
+    return best, out
+
+
+def main() -> None:
+    p = argparse.ArgumentParser()
+    p.add_argument("--repeat", type=int, default=3, help="best of N runs per search")
+    p.add_argument("--spacing-nm", type=float, default=10.0)
+    p.add_argument("--width-nm", type=float, default=840.0)
+    p.add_argument("--stencil", type=int, default=32)
+    args = p.parse_args()
+    t0 = time.perf_counter()
+    LandMask().is_land(0.0, 0.0)  # loads the raster (once per process)
+    t_mask = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    graph = corridor_graph(START, END, spacing_nm=args.spacing_nm, width_nm=args.width_nm, stencil=args.stencil)
+    t_graph = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    model = TableModel(graph, forecast(), unit_table())
+    t_model = time.perf_counter() - t0
+    kw = {"max_speed": model.speeds.max(), "wait_step": 3600.0, "max_wait": 3 * 3600.0}
+
+    def run(heuristic, batch=False):
+        model.calls, model.seconds = 0, 0.0
+        res = earliest_arrival(graph, 0.0, model, heuristic=heuristic, batch=batch, **kw)
+        return res, model.seconds
+
+    results = {}
+    for name, heuristic, batch in (("A*", True, False), ("batched", True, True), ("Dijkstra", False, False)):
+        results[name] = _best(lambda h=heuristic, b=batch: run(h, b), args.repeat)
+    dijk = results["Dijkstra"][1][0]
+    for name, (_, (res, _)) in results.items():
+        assert abs(res.arrival - dijk.arrival) <= 1e-9 * dijk.arrival, (name, res.arrival, dijk.arrival)
+    astar = results["A*"][1][0]
+    sailed = graph.length[astar.edges].sum() / 1852.0
+    speeds = SPEEDS_KN[astar.choice]
+    print(f"corridor: {graph.n_nodes} nodes, {graph.n_edges} edges ({args.stencil} directions, "
+          f"{args.spacing_nm:g} nm spacing, {args.width_nm:g} nm wide), built in {t_graph:.1f} s "
+          f"(edge land screening included; once per corridor) after {t_mask:.1f} s loading the land mask")
+    print(f"edge model: {model.n_times} forecast steps × {model.n_cells} cells, 5 speeds × 10 responses, "
+          f"{kw['max_wait'] / 3600:g} h waits in 1 h steps; set up in {t_model:.2f} s")
+    print(f"route: {astar.duration / 3600:.1f} h for {sailed:.0f} nm (great circle "
+          f"{graph.to_end[graph.start] / 1852:.0f} nm), {astar.edges.size} legs, {astar.total_wait / 3600:g} h waiting,"
+          f" legs below full speed: {int((speeds < SPEEDS_KN[-1]).sum())}")
+    t_dijk = results["Dijkstra"][0]
+    for name, (t, (res, model_s)) in results.items():
+        print(f"{name + ':':10s}{t:6.2f} s per route, {res.expanded:6d} nodes expanded, {res.calls:6d} edge-model "
+              f"calls ({model_s / max(t, 1e-9) * 100:.0f} % of the time), {t_dijk / t:.2f}× faster than Dijkstra")
+    print(f"goal < 5 s per route; same arrival ({astar.arrival / 3600:.3f} h) in all three; load average "
+          f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+
+if __name__ == "__main__":
+    main()
