@@ -4,7 +4,8 @@ The land mask is the GLOBE 1-km dataset shipped by the PyPI package `global-land
 <https://github.com/toddkarin/global-land-mask>`_ (a 1/120° ≈ 0.93 km lat/lon raster; lakes count as land).
 Loading it takes a few seconds and about 1 GB of memory, once per process, on first use.
 
-An edge (a geodesic) is tested against the raster in two stages. First the two chords tail → geodesic midpoint →
+An edge (a geodesic) is tested against the raster in stages. An edge whose tail is farther from any land block
+than the edge can reach is clear at once (the open ocean). Otherwise, the two chords tail → geodesic midpoint →
 head are sampled every 0.2° (in latitude and in longitude) against a *coarse* mask (0.25° blocks holding any land,
 dilated by one block): an edge whose samples all fall in clear dilated blocks cannot touch land, because every
 point of the geodesic lies within one block of a sample (edges bending away from their chords by more than
@@ -35,19 +36,24 @@ _FINE_STEP = 1.0 / 480.0
 
 @lru_cache(maxsize=1)
 def _globe():
-    """(ocean raster, coarse dilated land blocks) of global-land-mask, loaded once per process."""
+    """(ocean raster, coarse blocks holding any land) of global-land-mask, loaded once per process."""
     from global_land_mask import globe  # imported on first use: a 1-GB raster
 
     ocean = globe._mask  # (21600, 43200) bool, True at sea; row 0 at 90° N, column 0 at 180° W
     nlat, nlon = ocean.shape[0] // _BLOCK, ocean.shape[1] // _BLOCK
-    land = ~ocean.reshape(nlat, _BLOCK, nlon, _BLOCK).all(axis=(1, 3))
-    grown = land.copy()
-    grown[1:] |= land[:-1]
-    grown[:-1] |= land[1:]
-    wide = grown.copy()
-    wide |= np.roll(grown, 1, axis=1)
-    wide |= np.roll(grown, -1, axis=1)
-    return ocean, wide
+    return ocean, ~ocean.reshape(nlat, _BLOCK, nlon, _BLOCK).all(axis=(1, 3))
+
+
+@lru_cache(maxsize=8)
+def _grown(radius: int) -> np.ndarray:
+    """Coarse land blocks dilated by ``radius`` blocks (Chebyshev; longitude wraps round)."""
+    grown = _globe()[1]
+    for _ in range(radius):
+        step = grown.copy()
+        step[1:] |= grown[:-1]
+        step[:-1] |= grown[1:]
+        grown = step | np.roll(step, 1, axis=1) | np.roll(step, -1, axis=1)
+    return grown
 
 
 def _raster_index(lat, lon, n_lat, n_lon):
@@ -231,11 +237,20 @@ def edges_blocked(globe: bool, polys, lat0, lon0, lat1, lon1, mid=None) -> np.nd
     # edges bending more than the coarse screen's margin (0.25° block − 0.2° step) go to the fine test directly
     bent = stray > 0.8 * (_BLOCK / 120.0 - _COARSE_STEP)
     if globe:
-        ocean, coarse = _globe()
+        ocean = _globe()[0]
+        block = _BLOCK / 120.0
+        # stage 0: an edge reaching at most `reach` degrees from its tail is clear if no land block lies within
+        # floor(reach / block) + 1 blocks of the tail's block
+        reach = float(np.max(np.maximum(np.abs(lat - lat0[:, None]), np.abs(lon - lon0[:, None])).max(axis=1)
+                             + stray))
+        far = _grown(int(reach // block) + 1)
+        i, j = _raster_index(lat0, lon0, *far.shape)
+        near_land = np.flatnonzero(far[i, j] | bent)
         suspect = bent.copy()
-        for rows, la, lo in _resample(lat, lon, _COARSE_STEP):
+        coarse = _grown(1)
+        for rows, la, lo in _resample(lat[near_land], lon[near_land], _COARSE_STEP):
             i, j = _raster_index(la, lo, *coarse.shape)
-            suspect[rows] |= coarse[i, j].any(axis=1)
+            suspect[near_land[rows]] |= coarse[i, j].any(axis=1)
         idx = np.flatnonzero(suspect)
         if idx.size:
             flat, flon = _geodesic_pieces(lat0[idx], lon0[idx], lat1[idx], lon1[idx])

@@ -11,7 +11,14 @@ The A* heuristic is the remaining geodesic (or straight) distance divided by ``m
 over ground on any edge. It is admissible and consistent (the distance to the end obeys the triangle inequality
 and no edge is sailed faster than ``max_speed``), so the first time the end is taken off the heap its label is
 optimal and A* returns the same arrival as Dijkstra (``heuristic=False``) while expanding fewer nodes. An edge
-sailed faster than ``max_speed`` would break that; the search checks every evaluated edge and raises.
+sailed faster than ``max_speed`` would break that; the search checks every edge it relaxes and raises.
+
+Two orders of expansion give the same labels. One node per edge-model call (default), in A* order. Or batched
+(``batch=True``): no edge takes less than δ = min(length) / max_speed, so every node labelled below
+L_min + δ is final at once, and all of them are expanded in one call — a few hundred calls for a
+North-Atlantic corridor instead of ten thousand, which is what costs when one call is a table lookup over speeds
+and responses (benchmarks/bench_routing.py). Before calling the model, edges that could not improve their head
+even at ``max_speed`` are dropped.
 """
 
 from __future__ import annotations

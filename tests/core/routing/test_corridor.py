@@ -109,11 +109,14 @@ def test_route_around_brittany_never_crosses_land(globe):
     Source: global-land-mask's own ``globe.is_land`` on every edge of the route sampled every 100 m along its
     geodesic (pyproj npts, independent of the router's sampling): no sample on land. The great circle between the
     two points, sampled the same way, crosses land (Finistère); the route is longer (measured 132 nm against
-    102 nm) and rounds Pointe du Raz and Ouessant (min longitude < 4.6 W).
+    102 nm) and rounds Pointe du Raz and Ouessant (min longitude < 4.6 W). The batched search arrives at the same
+    time (1e-12).
     """
     assert not globe.is_land(np.array([SOUTH[0], NORTH[0]]), np.array([SOUTH[1], NORTH[1]])).any()
     g = corridor_graph(SOUTH, NORTH, spacing_nm=3.0, width_nm=160.0, stencil=32)
     r = earliest_arrival(g, 0.0, _speed_model(g, 7.0), max_speed=7.0)
+    assert earliest_arrival(g, 0.0, _speed_model(g, 7.0), max_speed=7.0, batch=True).arrival == pytest.approx(
+        r.arrival, rel=1e-12)
     pts = _dense(g.lat[r.nodes[:-1]], g.lon[r.nodes[:-1]], g.lat[r.nodes[1:]], g.lon[r.nodes[1:]])
     assert not globe.is_land(pts[:, 0], pts[:, 1]).any()
     gc = _dense([SOUTH[0]], [SOUTH[1]], [NORTH[0]], [NORTH[1]])

@@ -122,7 +122,8 @@ def test_stencil_offsets_counts_and_gcd():
         stencil_offsets(12)
 
 
-def test_progress_reports_to_completion():
+@pytest.mark.parametrize("batch", [False, True])
+def test_progress_reports_to_completion(batch):
     """The progress callback gets ('route search', done, total) calls, non-decreasing, ending at total."""
     g = planar_graph(np.arange(30.0), np.arange(20.0), start=(0.0, 0.0), end=(29.0, 19.0), stencil=8)
     calls = []
@@ -130,7 +131,8 @@ def test_progress_reports_to_completion():
     def edge_time(edges, t):
         return np.broadcast_to(g.length[edges][:, None], t.shape), np.zeros(t.shape, dtype=np.int64)
 
-    earliest_arrival(g, 0.0, edge_time, max_speed=1.0, heuristic=False, progress=lambda *a: calls.append(a))
+    earliest_arrival(g, 0.0, edge_time, max_speed=1.0, heuristic=False, batch=batch,
+                     progress=lambda *a: calls.append(a))
     assert calls[0] == ("route search", 0, g.n_nodes) and calls[-1] == ("route search", g.n_nodes, g.n_nodes)
     assert len(calls) > 3 and all(b[1] >= a[1] for a, b in itertools.pairwise(calls))
 
