@@ -394,7 +394,7 @@ def earliest_arrival(graph: Graph, departure: float, edge_time: Callable, *, max
     report("route search", n, n)
     reached = int(np.isfinite(s.label).sum())
     if not np.isfinite(s.label[graph.end]):
-        raise _no_route(graph, s.label, s.done, edge_time, offsets, departure, horizon, wait_step, reached)
+        raise _no_route(graph, s.label, edge_time, offsets, departure, horizon, wait_step, reached)
     return _trace(graph, s.pred, s.pred_wait, s.pred_choice, s.label, expanded, departure, reached, s.calls)
 
 
@@ -416,7 +416,7 @@ def _trace(graph, pred, pred_wait, pred_choice, label, expanded, departure, reac
                         calls=calls)
 
 
-def _no_route(graph, label, done, edge_time, offsets, departure, horizon, wait_step, reached) -> NoRouteError:
+def _no_route(graph, label, edge_time, offsets, departure, horizon, wait_step, reached) -> NoRouteError:
     reached_mask = np.isfinite(label)
     frontier = np.flatnonzero(reached_mask[graph.tail] & ~reached_mask[graph.indices])
     msg = (f"no route from node {graph.start} to node {graph.end} departing at t = {departure:g} s: "
@@ -428,15 +428,18 @@ def _no_route(graph, label, done, edge_time, offsets, departure, horizon, wait_s
         tail_label = label[graph.tail[frontier]]
         start = float(tail_label.min())
         times = np.arange(start, float(horizon) + step * 1e-9, step)
+        best = np.inf
         for chunk in np.array_split(times, max(1, times.size // 64)):
-            t_dep = np.maximum(tail_label[:, None], chunk[None, :])
+            if chunk.size == 0 or chunk[0] >= best:
+                break
+            t_dep = np.maximum(tail_label[:, None], chunk[None, :])  # never before the edge's tail is reached
             travel, _ = _evaluate(edge_time, frontier, np.ascontiguousarray(t_dep))
             ok = np.isfinite(travel)
             if ok.any():
-                col = int(np.flatnonzero(ok.any(axis=0))[0])
-                row = int(np.flatnonzero(ok[:, col])[0])
-                opens_at, opens_edge = float(t_dep[row, col]), int(frontier[row])
-                break
+                row, col = np.unravel_index(np.argmin(np.where(ok, t_dep, np.inf)), t_dep.shape)
+                if t_dep[row, col] < best:
+                    best = float(t_dep[row, col])
+                    opens_at, opens_edge = best, int(frontier[row])
         if opens_at is None:
             msg += f"; none of them opens before the horizon t = {float(horizon):g} s"
         else:
