@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from pyproj import Geod
 
 from seakeep_core.conventions import heading_from_course_deg
@@ -202,3 +204,22 @@ def test_corridor_bad_input(args, kwargs, match):
     kw = {"spacing_nm": 10.0, "width_nm": 100.0, **kwargs}
     with pytest.raises(InputError, match=match):
         corridor_graph(*args, **kw)
+
+
+@settings(max_examples=15, deadline=None)
+@given(lat0=st.floats(-60, 60), lon0=st.floats(-180, 180), bearing=st.floats(0, 360),
+       dist_nm=st.floats(200, 3000), stencil=st.sampled_from([8, 16, 32, 48]))
+def test_corridor_graph_is_symmetric_without_land(lat0, lon0, bearing, dist_nm, stencil):
+    """Without land, every edge a -> b has its reverse b -> a with the same length (1e-9 relative), the same
+    midpoint (1e-6 deg) and the opposite heading (π, 1e-9 rad): a geodesic's midpoint and azimuths do not depend
+    on the direction it is sailed. Source: the symmetry of geodesics (pyproj); random corridors anywhere."""
+    lon1, lat1, _ = GEOD.fwd(lon0, lat0, bearing, dist_nm * NM)
+    g = corridor_graph((lat0, lon0), (lat1, lon1), spacing_nm=dist_nm / 12, width_nm=dist_nm / 3, stencil=stencil,
+                       land=False)
+    key = {(int(a), int(b)): e for e, (a, b) in enumerate(zip(g.tail, g.indices, strict=True))}
+    rev = np.array([key[(int(b), int(a))] for a, b in zip(g.tail, g.indices, strict=True)])
+    np.testing.assert_allclose(g.length[rev], g.length, rtol=1e-9)
+    np.testing.assert_allclose(g.mid_lat[rev], g.mid_lat, atol=1e-6)
+    np.testing.assert_allclose(np.angle(np.exp(1j * np.deg2rad(g.mid_lon[rev] - g.mid_lon))), 0.0, atol=1e-6)
+    np.testing.assert_allclose(np.angle(np.exp(1j * (g.heading[rev] - g.heading - np.pi))), 0.0, atol=1e-9)
+    assert g.n_nodes == 13 * (2 * 2 + 1) and g.node_ij[g.end].tolist() == [12, 0]
