@@ -208,3 +208,22 @@ def test_bad_edge_model_and_planar_input():
         planar_graph([0.0, 0.0, 1.0], np.arange(5.0), start=(0.0, 0.0), end=(1.0, 4.0))
     with pytest.raises(InputError, match="same node"):
         planar_graph(np.arange(5.0), np.arange(5.0), start=(0.0, 0.0), end=(0.0, 0.0))
+
+
+def test_batched_search_in_small_chunks_gives_the_same_labels():
+    """The batched search splits a large batch's edges into chunks of ``max_edges``; with chunks of 7 edges (many
+    per batch) every node labelled before the end gets the one-at-a-time Dijkstra label (1e-12). Source: label
+    setting; a chunk only lowers the labels of unfinished heads, so the order of the chunks does not matter."""
+    from seakeep_core.routing._search import _batched, _offsets, _one_at_a_time, _Search
+
+    g = planar_graph(np.arange(15.0), np.arange(11.0), start=(0.0, 5.0), end=(14.0, 10.0), stencil=16)
+    model = _random_model(g, 3)
+    labels = []
+    for run in (lambda s: _one_at_a_time(s, lambda *a: None, 10**9),
+                lambda s: _batched(s, lambda *a: None, 10**9, max_edges=7)):
+        s = _Search(g, 0.0, model, _offsets(0.5, 2.0), 1.5, heuristic=False)
+        run(s)
+        labels.append(s.label)
+    final = labels[0] <= labels[0][g.end]  # final in both orders
+    assert final.sum() > 0.8 * g.n_nodes
+    np.testing.assert_allclose(labels[1][final], labels[0][final], rtol=1e-12)
