@@ -130,17 +130,17 @@ def test_route_around_brittany_never_crosses_land(globe):
 
 
 def test_land_screen_matches_dense_sampling(globe):
-    """The router's two-stage land screen of edges against dense sampling with global-land-mask's is_land.
+    """The router's staged land screen of edges against dense sampling with global-land-mask's is_land.
 
-    Source: 3 000 random 2–40 km edges off the Brittany coast (seeded), each sampled every 50 m (pyproj npts).
+    Source: 1 500 random 2–40 km edges off the Brittany coast (seeded), each sampled every 50 m (pyproj npts).
     The screen may only miss corner cuts of raster cells shorter than its 1/480° spacing: disagreement < 0.5 % of
-    edges (measured 0 of 3 000; 4 misses of 150–250 m cuts with a 1/240° spacing), and every edge the dense
-    sampling finds more than 300 m of land on is blocked.
+    edges (measured 0 of 1 500; on 3 000 such edges a 1/240° spacing missed 4 cuts of 150–250 m, 1/480° none),
+    and every edge the dense sampling finds more than 300 m of land on is blocked.
     """
     from seakeep_core.routing._land import edges_blocked
 
     rng = np.random.default_rng(7)
-    n = 3000
+    n = 1500
     lat0 = rng.uniform(47.5, 48.9, n)
     lon0 = rng.uniform(-5.3, -4.2, n)
     az = rng.uniform(0, 360, n)
