@@ -1,0 +1,1 @@
+"""Tuning: parameter sweeps, identification and joint estimates of model parameters from measurements."""
