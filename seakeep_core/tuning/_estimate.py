@@ -246,6 +246,7 @@ class Posterior:
     identifiability: Identifiability
     samples: np.ndarray | None = None
     units: tuple = ()
+    labels: tuple = ()
 
     @property
     def names(self) -> tuple:
@@ -285,6 +286,8 @@ class Posterior:
             "predicted": (("measurement",), self.predicted, {"long_name": "model value at the estimate (SI)"}),
             "sigma": (("measurement",), self.sigma, {"long_name": "measurement standard deviation (SI)"}),
         }, coords=coords)
+        if self.labels:
+            ds = ds.assign_coords(measurement=list(self.labels))
         return ds.assign_attrs(cost=self.cost, chi2=self.chi2, iterations=self.iterations,
                                fisher_rank=self.identifiability.rank,
                                fisher_condition=self.identifiability.condition)
@@ -322,7 +325,7 @@ def _jacobian(forward, u, log, h, n):
 def estimate_function(forward: Callable, observed, std, priors, *, method: str = "lm", step: float = 1e-3,
                       max_iterations: int = 100, tolerance: float = 1e-10, initial=None, mcmc: bool = False,
                       mcmc_steps: int = 3000, mcmc_walkers: int | None = None, seed: int | None = 0,
-                      units: Sequence[str] = (), progress=None) -> Posterior:
+                      units: Sequence[str] = (), labels: Sequence[str] = (), progress=None) -> Posterior:
     """Joint estimate for a forward model given as a function (the numerical core of :func:`estimate`).
 
     Parameters
@@ -435,7 +438,7 @@ def estimate_function(forward: Callable, observed, std, priors, *, method: str =
         samples = _sample(forward, y, sigma, centre, scale, log, u, cov_u, mcmc_steps, mcmc_walkers, seed)
     return Posterior(priors, theta, np.sqrt(np.diag(covariance)), lower, upper, covariance, cov_u, correlation,
                      f, y, sigma, cost, float(np.sum(((y - f) / sigma) ** 2)), iterations, report, samples,
-                     tuple(units))
+                     tuple(units), tuple(labels))
 
 
 def _sample(forward, y, sigma, centre, scale, log, u, cov_u, steps, walkers, seed):
@@ -466,3 +469,50 @@ def _sample(forward, y, sigma, centre, scale, log, u, cov_u, steps, walkers, see
     sampler.run_mcmc(start, int(steps), progress=False)
     chain = sampler.get_chain(discard=int(steps) // 3, flat=True)
     return _theta(chain, log)
+
+
+def estimate(model, measurements, priors, *, method: str = "lm", mcmc: bool = False, executor=None,
+             progress=None, **options) -> Posterior:
+    """Joint estimate of several parameters of ``model`` from ``measurements`` (Laplace posterior).
+
+    Parameters
+    ----------
+    model : TuningModel
+        The model at its base values; the parameters named by ``priors`` are replaced (SI).
+    measurements : sequence of Measurement
+        Measured statistics; a measurement without ``std`` gets the sampling noise of its record
+        (:func:`~seakeep_core.tuning._noise.measurement_noise`, evaluated once at the prior means).
+    priors : sequence of Prior, or mapping name → dict(mean=, std=, kind=)
+        One per estimated parameter (names of :data:`~seakeep_core.tuning.PARAMETERS`).
+    method, mcmc, options
+        As :func:`estimate_function` (``step``, ``max_iterations``, ``tolerance``, ``initial``,
+        ``mcmc_steps``, ``mcmc_walkers``, ``seed``).
+    executor : concurrent.futures.Executor, optional
+        Evaluates the perturbed parameter sets of a Jacobian in parallel (results identical).
+    progress : callable, optional
+        ``progress(step, done, total)`` per iteration.
+    """
+    from ._noise import measurement_noise
+    from ._parameters import parameter
+    from ._predict import check_measurements, predict
+
+    measurements = check_measurements(model, measurements)
+    priors = _priors(priors)
+    units = tuple(parameter(p.name).units for p in priors)
+    names = [p.name for p in priors]
+    start = model.with_values({p.name: p.mean for p in priors})
+    std = np.array([np.nan if m.std is None else m.std for m in measurements])
+    missing = np.flatnonzero(np.isnan(std))
+    if missing.size:
+        std[missing] = measurement_noise(start, [measurements[i] for i in missing])
+
+    def one(theta):
+        return predict(model.with_values(dict(zip(names, (float(t) for t in theta), strict=True))), measurements)
+
+    def forward(thetas):
+        mapped = map(one, thetas) if executor is None or len(thetas) == 1 else executor.map(one, thetas)
+        return np.stack(list(mapped))
+
+    return estimate_function(forward, [m.value for m in measurements], std, priors, method=method, mcmc=mcmc,
+                             units=units, labels=tuple(m.name for m in measurements), progress=progress,
+                             **options)

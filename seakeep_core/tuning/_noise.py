@@ -31,23 +31,17 @@ import numpy as np
 
 from ..errors import InputError
 from ..statistics import Statistics
+from ._statistic import check_statistic, evaluate
 
 #: Moment orders whose estimates the noise model covers.
 ORDERS = (0, 2, 4)
 
 
-def _statistic_p90_max(m0: float, m2: float, m4: float, duration: float) -> float:
-    return float(Statistics(m0, 0.0, m2, m4, duration=duration).maximum_quantile(0.9, method="rice"))
-
-
-#: Statistics g(m0, m2, m4, duration) [response units] the noise model propagates to.
-#: ``p90_max``: the level the largest maximum in ``duration`` stays below with probability 0.9
-#: (Rice distribution of maxima with the bandwidth ε, N = duration/Tc maxima).
-STATISTICS: dict[str, Callable[[float, float, float, float], float]] = {
-    "rms": lambda m0, m2, m4, duration: float(np.sqrt(m0)),
-    "significant": lambda m0, m2, m4, duration: float(2.0 * np.sqrt(m0)),
-    "p90_max": _statistic_p90_max,
-}
+def _statistic(name: str) -> Callable[[float, float, float, float], float]:
+    """g(m0, m2, m4, duration) for one of :data:`~seakeep_core.tuning.STATISTICS` (response units)."""
+    check_statistic(name)
+    return lambda m0, m2, m4, duration: float(evaluate(name, Statistics(m0, 0.0, m2, m4, duration=duration),
+                                                         duration))
 
 
 def _spectrum(omega, spectrum) -> tuple[np.ndarray, np.ndarray]:
@@ -93,21 +87,20 @@ def moment_covariance(omega, spectrum, record_duration: float) -> np.ndarray:
 
 def statistic_std(statistic: str, moments, covariance, *, duration: float = 10800.0,
                   step: float = 1e-4) -> float:
-    """Standard deviation [u] of ``statistic`` computed from moments with ``covariance`` (delta method).
+    """Standard deviation [u] of ``statistic`` (delta method) from moments with ``covariance``.
 
-    ``moments`` = (m0, m2, m4), ``covariance`` their 3 × 3 covariance (:func:`moment_covariance`),
-    ``duration`` [s] the exposure of extreme statistics (``p90_max``). The gradient is a central
-    difference with the relative step ``step`` on each moment (exact to O(step²)).
+    ``statistic`` is a name of :data:`~seakeep_core.tuning.STATISTICS`; ``moments`` = (m0, m2, m4),
+    ``covariance`` their 3 × 3 covariance (:func:`moment_covariance`), ``duration`` [s] the exposure of
+    extreme statistics (``p90_max``). The gradient is a central difference
+    with the relative step ``step`` on each moment (exact to O(step²)).
     """
-    if statistic not in STATISTICS:
-        raise InputError(f"statistic {statistic!r} has no noise model; expected one of {sorted(STATISTICS)}")
+    g = _statistic(statistic)
     moments = np.asarray(moments, dtype=float)
     covariance = np.asarray(covariance, dtype=float)
     if moments.shape != (3,) or not np.all(np.isfinite(moments)) or moments[0] <= 0:
         raise InputError(f"moments must be finite (m0, m2, m4) with m0 > 0, got {moments}")
     if covariance.shape != (3, 3) or not np.all(np.isfinite(covariance)):
         raise InputError(f"covariance must be a finite 3 × 3 matrix, got shape {covariance.shape}")
-    g = STATISTICS[statistic]
     gradient = np.zeros(3)
     for i in range(3):
         h = step * moments[i]
@@ -131,7 +124,73 @@ def record_noise(omega, spectrum, statistic: str, record_duration: float, *,
     duration = record_duration if duration is None else float(duration)
     moments = spectral_moments(omega, spectrum)
     covariance = moment_covariance(omega, spectrum, record_duration)
-    if statistic not in STATISTICS:
-        raise InputError(f"statistic {statistic!r} has no noise model; expected one of {sorted(STATISTICS)}")
-    value = STATISTICS[statistic](*moments, duration)
+    value = _statistic(statistic)(*moments, duration)
     return value, statistic_std(statistic, moments, covariance, duration=duration)
+
+
+def encounter_noise_integrals(transfer, sea_state, *, ship_heading: float, speed: float) -> tuple:
+    """(m0, m2, m4) and the integrals ∫ ωe^(j+k) S_e(ωe)² dωe (3 × 3) of one response in one sea state.
+
+    The response variance of each wave-frequency row of the sea state (all directions) comes from the
+    moment kernel (one batched call, a sea state per row); the row's energy sits at the encounter
+    frequency ωe_i = √(m2_i/m0_i) over the width |dωe/dω| Δω_i, with |dωe/dω| kept ≥ 0.2 where
+    following seas fold the encounter axis (there S_e is singular). At zero speed in any sea, and in
+    long-crested head to beam seas, this is the spectrum itself; in short-crested seas at speed it
+    ignores the spread of ωe within a row (∫S_e² is overestimated, the noise conservative).
+    """
+    from ..statistics import moment_array
+    from ..statistics._inputs import GridSeaState, sea_state_arrays
+
+    omega, direction, variance, _ = sea_state_arrays(sea_state)
+    if variance.shape[0] != 1:
+        raise InputError("the noise model takes one sea state at a time, got a batch of "
+                         f"{variance.shape[0]}")
+    rows = np.flatnonzero(variance[0].sum(axis=1) > 0)
+    width = np.gradient(omega)[rows] if omega.size > 1 else np.ones(1)
+    batch = np.zeros((rows.size, omega.size, direction.size))
+    batch[np.arange(rows.size), rows, :] = variance[0, rows, :]
+    m = moment_array(transfer, GridSeaState(omega, direction, batch), ship_heading=ship_heading, speed=speed,
+                     orders=ORDERS, energy_tolerance=1.0)[0]
+    m = m.reshape(-1, len(ORDERS), rows.size)[0]  # (order, row)
+    moments = m.sum(axis=1)
+    active = m[0] > 0
+    if not active.any():
+        raise InputError("the response has no variance in this sea state; its statistics carry no information")
+    m, width, w = m[:, active], width[active], omega[rows][active]
+    we = np.sqrt(m[1] / m[0])
+    slope = np.maximum(np.abs(np.gradient(we, w)) if we.size > 1 else np.ones(1), 0.2)
+    density = m[0] ** 2 / (slope * width)  # Σ S_e² dωe per row
+    orders = np.add.outer(ORDERS, ORDERS)
+    integrals = np.sum(density[None, None, :] * we[None, None, :] ** orders[..., None], axis=-1)
+    return moments, integrals
+
+
+def measurement_noise(model, measurements) -> np.ndarray:
+    """Standard deviation [SI] of each measurement's statistic from its record of ``duration`` (the model's).
+
+    The model (e.g. at the prior means) gives each response's encounter spectrum in its sea state
+    (:func:`encounter_noise_integrals`); the moments' covariance (2π/T)∫ωe^(j+k)S_e² dωe with T the
+    measurement's ``duration`` goes through the statistic by the delta method (:func:`statistic_std`).
+    One solve per linearisation sea state, as :func:`~seakeep_core.tuning.predict`.
+    """
+    from ._predict import _solve_groups, check_measurements
+
+    measurements = check_measurements(model, measurements)
+    out = np.empty(len(measurements))
+    for group in _solve_groups(model, measurements, lambda m: m.sea_state):
+        picked = [measurements[i] for i in group]
+        speeds = sorted({m.speed for m in picked}) if model.speed is None else [model.speed]
+        rao = model.solve(picked[0].sea_state, speeds=speeds)
+        transfers = {}
+        for i, m in zip(group, picked, strict=True):
+            if m.response not in transfers:
+                transfers[m.response] = model.response(m.response).transfer(rao)
+            speed = m.speed if model.speed is None else model.speed
+            try:
+                moments, integrals = encounter_noise_integrals(transfers[m.response], m.sea_state,
+                                                               ship_heading=m.ship_heading, speed=speed)
+            except InputError as exc:
+                raise InputError(f"measurement {i} ({m.name}): {exc}") from None
+            covariance = 2.0 * np.pi * integrals / m.duration
+            out[i] = statistic_std(m.statistic, moments, covariance, duration=m.duration)
+    return out

@@ -68,11 +68,11 @@ def test_moment_covariance_matches_monte_carlo(simulated):
 @pytest.mark.parametrize("statistic", ["rms", "significant", "p90_max"])
 def test_statistic_std_matches_monte_carlo(simulated, statistic):
     """Delta-method std of RMS, significant amplitude and P90 3-h maximum vs the spread over 2000 records (10 %)."""
-    from seakeep_core.tuning._noise import STATISTICS
+    from seakeep_core.tuning._noise import _statistic
 
     omega, spectrum, moments = simulated
     value, std = record_noise(omega, spectrum, statistic, RECORD, duration=10800.0)
-    sample = np.array([STATISTICS[statistic](*m, 10800.0) for m in moments])
+    sample = np.array([_statistic(statistic)(*m, 10800.0) for m in moments])
     assert sample.mean() == pytest.approx(value, rel=0.02)
     assert sample.std(ddof=1) == pytest.approx(std, rel=0.10)
 
@@ -92,7 +92,7 @@ def test_band_limited_white_noise_closed_form():
 def test_bad_input_is_named():
     """Unknown statistic, non-positive record, mismatched arrays → InputError naming the argument."""
     omega = np.linspace(0.1, 2, 50)
-    with pytest.raises(InputError, match="statistic 'p50'"):
+    with pytest.raises(InputError, match="unknown statistic 'p50'"):
         record_noise(omega, np.ones(50), "p50", 600.0)
     with pytest.raises(InputError, match="record_duration"):
         moment_covariance(omega, np.ones(50), 0.0)
