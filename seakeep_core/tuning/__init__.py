@@ -4,14 +4,20 @@
 * :class:`TuningModel` — the solvable model they change; :class:`Measurement` — a measured statistic;
 * :func:`predict` — the model's statistics for measurements (batched solves);
 * :func:`sweep` — statistics over parameter values, Diff and θ indicators, ranking tables (seed 002 eqs. 11–14);
-* :func:`identify` — one parameter at a time, the value reproducing each measurement and its consistency.
+* :func:`identify` — one parameter at a time, the value reproducing each measurement and its consistency;
+* :func:`estimate` → :class:`Posterior` — several parameters at once from noisy measurements with
+  :class:`Prior` s: Laplace posterior, Fisher identifiability report, optional MCMC check;
+  :func:`measurement_noise` — the sampling noise of a statistic from a record of finite length.
 """
 
+from ._estimate import Identifiability, Posterior, Prior, estimate, estimate_function
 from ._measurement import Measurement
 from ._model import TuningModel
+from ._noise import measurement_noise, record_noise
 from ._parameters import CATEGORIES, PARAMETERS, Parameter, parameter
 from ._predict import predict
 from ._statistic import STATISTICS
 
-__all__ = ["CATEGORIES", "PARAMETERS", "STATISTICS", "Measurement", "Parameter", "TuningModel", "parameter",
-           "predict"]
+__all__ = ["CATEGORIES", "PARAMETERS", "STATISTICS", "Identifiability", "Measurement", "Parameter", "Posterior",
+           "Prior", "TuningModel", "estimate", "estimate_function", "measurement_noise", "parameter", "predict",
+           "record_noise"]
