@@ -11,7 +11,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
-from tuning_cases import A44, F44, G, KXX, MASS, RHO, roll_sea
+from tuning_cases import A44, F44, KXX, MASS, RHO, G, roll_sea
 
 import seakeep_core as sk
 from seakeep_core.tuning import Measurement, predict
@@ -72,7 +72,7 @@ def test_estimate_recovers_gmt_and_damping(oscillator):
     assert np.all(noisy.lower < [1.2, 0.08]) and np.all(noisy.upper > [1.2, 0.08])
     assert np.all(noisy.sigma > 0) and np.all(noisy.sigma < 0.3 * noisy.observed)
     ds = post.to_dataset()
-    assert list(ds.measurement.values)[0] == "rms sea 0"
+    assert str(ds.measurement.values[0]) == "rms sea 0"
 
 
 def test_estimate_refuses_unknown_parameters_and_responses(oscillator):
