@@ -17,7 +17,8 @@ from ._noise import measurement_noise, record_noise
 from ._parameters import CATEGORIES, PARAMETERS, Parameter, parameter
 from ._predict import predict
 from ._statistic import STATISTICS
+from ._sweep import sweep
 
 __all__ = ["CATEGORIES", "PARAMETERS", "STATISTICS", "Identifiability", "Measurement", "Parameter", "Posterior",
            "Prior", "TuningModel", "estimate", "estimate_function", "measurement_noise", "parameter", "predict",
-           "record_noise"]
+           "record_noise", "sweep"]
