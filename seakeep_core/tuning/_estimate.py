@@ -9,8 +9,10 @@ damping, radii, mass: parameters that must stay positive). The MAP minimises
 
 by Levenberg–Marquardt (``method="lm"``, Marquardt's diagonal scaling) or plain Gauss–Newton with
 step halving (``method="gn"``). The Jacobian of f in u is a central finite difference with the step
-h_j = ``step`` · s_j (``step`` = 1e-3 of the prior standard deviation by default; the 2p perturbed
-parameter sets of one Jacobian are evaluated as one batch). At the optimum the posterior covariance
+h_j = ``step`` · s_j (``step`` = 0.05 of the prior standard deviation by default: large enough that
+the ~1e-4 relative jitter of statistics computed on a refined frequency grid, which moves with the
+resonances, does not reach the derivatives, small enough for the O(h²) truncation error; the 2p
+perturbed parameter sets of one Jacobian are evaluated as one batch). At the optimum the posterior covariance
 in u is (JᵀWJ + diag(1/s²))⁻¹ (W = diag(1/σ²); the second-derivative term of the residuals is
 neglected, exact for a linear model). Intervals are computed in u and transformed back, so those of
 log-normal parameters are asymmetric in θ (exp(ẑ ± 1.96 s_z)): the point value of such a parameter is
@@ -322,7 +324,7 @@ def _jacobian(forward, u, log, h, n):
     return ((f[:p] - f[p:]) / (2 * h[:, None])).T
 
 
-def estimate_function(forward: Callable, observed, std, priors, *, method: str = "lm", step: float = 1e-3,
+def estimate_function(forward: Callable, observed, std, priors, *, method: str = "lm", step: float = 0.05,
                       max_iterations: int = 100, tolerance: float = 1e-10, initial=None, mcmc: bool = False,
                       mcmc_steps: int = 3000, mcmc_walkers: int | None = None, seed: int | None = 0,
                       units: Sequence[str] = (), labels: Sequence[str] = (), progress=None) -> Posterior:

@@ -1,0 +1,248 @@
+"""Digital twin of the shipped monohull: which parameter to tune, and the joint estimate (seed 002, issue 14).
+
+Synthetic "measurements" of P90 3-hour maxima (heave velocity at a crane tip, roll angle) are made
+with a known true model, then the base model is tuned to them, following seed 002's logic:
+
+1. one measurement cannot identify the true parameter — GMT, roll damping and XCG each reproduce it;
+2. a second sea state excludes XCG (a loading-condition parameter must agree across sea states; roll damping,
+   sea-state dependent, may not, so it stays a candidate);
+3. a second response type (the roll angle beside the tip's heave velocity) in one sea state identifies
+   GMT: only its two values agree;
+4. the joint estimate (``seakeep_core.tuning.estimate``) with measurement noise from 3-hour records recovers
+   GMT and the additional roll damping together, with uncertainty.
+
+Run:  python examples/digital_twin/digital_twin.py [--quick] [--out FOLDER]
+(about 5 min; ``--quick`` replaces Ikeda's roll damping by a linear one and uses fewer values: about 1 min).
+Figures: docs/figures/digital_twin_*.png by default.
+"""
+
+from __future__ import annotations
+
+import argparse
+import warnings
+from pathlib import Path
+
+import numpy as np
+from scipy.optimize import brentq
+
+import seakeep_core as sk
+from seakeep_core.factories import response
+from seakeep_core.tuning import PARAMETERS, Measurement, Prior, TuningModel, estimate, predict
+
+HERE = Path(__file__).resolve().parent
+ANALYSIS = HERE.parent / "monohull" / "analysis.toml"
+FIGURES = HERE.parents[1] / "docs" / "figures"
+TIP = (58.0, -14.0, 25.0)         # m: a crane tip amidships, 5 m outboard of the starboard side, 25 m up
+HEADING_DEG = 240.0               # ship heading; waves going to 0° meet it at β = 120° (seed 002's heading)
+SPEED_KN = 10.0
+BASE_GMT = 0.71                   # m, the analysis file's
+TRUE_GMT = 0.80                   # m: the "real" ship is 0.09 m stiffer than the model
+TRUE_DAMPING = 0.08               # additional roll damping of the truth in step 4 (fraction of critical)
+RANGES = {"gmt": (0.45, 1.3), "damping_roll": (0.0, 0.3), "xcg": (52.0, 64.0)}
+
+
+def sea(hs: float, tp: float) -> sk.SeaState:
+    """A long-crested JONSWAP sea (γ 3.3) going to 0° [m, s]."""
+    return sk.SeaState.from_components([(sk.spectrum("jonswap", hs=hs, tp=tp), 0.0, None)])
+
+
+SS1, SS2 = sea(3.0, 14.0), sea(3.0, 9.8)   # seed 002: Tz 10 s (Tp ≈ 14 s) and Tz 7 s (Tp ≈ 9.8 s)
+
+
+def base_model(quick: bool = False) -> TuningModel:
+    """The monohull of examples/monohull/analysis.toml with the heave velocity at the tip, at 10 kn.
+
+    Solved on the database's frequency grid (``refine=False``): the refined grid moves with the resonances,
+    and that jitters the statistics by about 1e-4 relative between nearby parameter values (measured:
+    V_P90 at the tip for GMT 0.7000/0.7002/0.7004/0.7010 m steps of +1.49e-4, +1.50e-4, +3.3e-4 m/s
+    against +1.46e-4 ×(1, 1, 3) without), enough to move a root of a weakly sensitive statistic by
+    several cm of GMT. ``quick``: Ikeda's roll damping replaced by 5 % of critical, linear (one solve for
+    all sea states), and only the wave headings the measurements need.
+    """
+    model = TuningModel.from_analysis(ANALYSIS)
+    tip = response("point_velocity", point=TIP, axis="z", label="vel_z@tip")
+    model = model.evolve(responses=(*model.responses, tip), speeds=[sk.conventions.knots_to_ms(SPEED_KN)],
+                         solve_options={**model.solve_options, "refine": False})
+    if quick:
+        model = model.evolve(damping=(sk.damping("linear", fraction={"heave": 0.02, "pitch": 0.02, "roll": 0.05}),),
+                             linearise_in=None, headings=np.deg2rad([90.0, 120.0, 150.0]))
+    return model
+
+
+def measure(model, items, *, rng=None, duration: float = 10800.0) -> list[Measurement]:
+    """Synthetic measurements of ``model``: (label, response, sea, heading_deg) → P90 3-h maxima.
+
+    With ``rng`` each value gets the sampling noise of a ``duration`` record (the std is then known).
+    """
+    from seakeep_core.tuning import measurement_noise
+
+    plain = [Measurement(r, s, value=1.0, ship_heading_deg=h, speed_kn=SPEED_KN, duration=duration, name=n)
+             for n, r, s, h in items]
+    values = predict(model, plain)
+    std = measurement_noise(model, plain) if rng is not None else [None] * len(plain)
+    if rng is not None:
+        values = values + std * rng.standard_normal(values.size)
+    return [Measurement(m.response, m.sea_state, value=v, ship_heading=m.ship_heading, speed=m.speed,
+                        duration=duration, name=m.name, std=s) for m, v, s in zip(plain, values, std, strict=True)]
+
+
+def identify_one(model, name: str, measurement: Measurement, n_scan: int) -> list[float]:
+    """Values of parameter ``name`` in RANGES reproducing ``measurement`` (scan, then brentq per sign change)."""
+    low, high = RANGES[name]
+    grid = np.linspace(low, high, n_scan)
+
+    def error(v):
+        return predict(model.with_values({name: float(v)}), [measurement])[0] - measurement.value
+
+    errors = np.array([error(v) for v in grid])
+    roots = []
+    for i in np.flatnonzero(np.sign(errors[:-1]) * np.sign(errors[1:]) <= 0):
+        roots.append(float(brentq(error, grid[i], grid[i + 1], xtol=1e-4 * (high - low))))
+    return sorted(set(np.round(roots, 6)))
+
+
+def identification(model, measurements, n_scan: int) -> dict:
+    """{parameter: [roots per measurement]} for the three candidates of seed 002."""
+    return {name: [identify_one(model, name, m, n_scan) for m in measurements] for name in RANGES}
+
+
+def agree(roots_a, roots_b, name: str) -> bool:
+    """True when the two measurements share a value of ``name`` within 2 % of its range."""
+    tol = 0.02 * (RANGES[name][1] - RANGES[name][0])
+    return any(abs(a - b) <= tol for a in roots_a for b in roots_b)
+
+
+def joint_estimate(model, rng, quick: bool):
+    """Step 4: noisy measurements of a truth with GMT and roll damping changed; three parameters estimated."""
+    truth = model.with_values({"gmt": TRUE_GMT, "damping_roll": TRUE_DAMPING})
+    seas = [(f"Tp {tp:g} s", sea(3.0, tp)) for tp in ((9.8, 14.0) if quick else (8.0, 9.8, 12.0, 14.0))]
+    headings = (240.0, 270.0) if quick else (210.0, 240.0, 270.0)
+    items = [(f"{r} {sn} β {np.mod(-h, 360):.0f}°", r, s, h) for sn, s in seas for h in headings
+             for r in ("vel_z@tip", "roll")]
+    measured = measure(truth, items, rng=rng)
+    priors = [Prior("gmt", BASE_GMT, 0.2), Prior("damping_roll", 0.02, 1.0),
+              Prior("xcg", model.value("xcg"), 1.0)]
+    return estimate(model, measured, priors), measured
+
+
+def run(quick: bool = False, out: Path | None = None, seed: int = 1) -> dict:
+    """Steps 1–4; returns the identified values, verdicts and the posterior; writes the figures to ``out``."""
+    n_scan = 5 if quick else 9
+    model = base_model(quick)
+    truth = model.with_values({"gmt": TRUE_GMT})
+    v1, v2, r1 = measure(truth, [("V_P90 SS1", "vel_z@tip", SS1, HEADING_DEG),
+                                 ("V_P90 SS2", "vel_z@tip", SS2, HEADING_DEG),
+                                 ("roll P90 SS1", "roll", SS1, HEADING_DEG)])
+    roots = identification(model, [v1, v2, r1], n_scan)
+    one_measurement = {n: bool(r[0]) for n, r in roots.items()}
+    sea_states = {n: agree(r[0], r[1], n) for n, r in roots.items()}
+    responses = {n: agree(r[0], r[2], n) for n, r in roots.items()}
+    posterior, measured = joint_estimate(model, np.random.default_rng(seed), quick)
+    result = {"roots": roots, "one_measurement": one_measurement, "two_sea_states": sea_states,
+              "two_responses": responses, "posterior": posterior, "measured": measured}
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+        plot_identification(result, out / "digital_twin_identification.png")
+        plot_posterior(posterior, {"gmt": TRUE_GMT, "damping_roll": TRUE_DAMPING, "xcg": model.value("xcg")},
+                       out / "digital_twin_posterior.png")
+    return result
+
+
+LABELS = {"gmt": "GMT [m]", "damping_roll": "additional roll damping ζ [-]", "xcg": "XCG [m]"}
+
+
+def plot_identification(result, path: Path) -> None:
+    """Seed 002 Tables 5–8 as a figure: per candidate, the value each measurement asks for."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    names = ["V_P90 tip, SS1", "V_P90 tip, SS2", "roll P90, SS1"]
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), constrained_layout=True)
+    for ax, (name, roots) in zip(axes, result["roots"].items(), strict=True):
+        for k, values in enumerate(roots):
+            if values:
+                ax.plot(values, [k] * len(values), "o", ms=8, color=f"C{k}")
+            else:
+                ax.text(np.mean(RANGES[name]), k, "no value in range", ha="center", va="center", color="0.4")
+        if name == "gmt":
+            ax.axvline(TRUE_GMT, color="k", ls="--", lw=1, label="true GMT")
+            ax.legend(loc="lower right")
+        ax.set_xlim(*RANGES[name])
+        ax.set_yticks(range(3), names if name == "gmt" else [""] * 3)
+        ax.set_ylim(-0.6, 2.6)
+        ax.set_xlabel(LABELS[name])
+        ax.grid(alpha=0.3)
+        ax.set_title(f"{name}: value reproducing each measurement", fontsize=10)
+    fig.suptitle("Which parameter explains the measurements? (monohull, 10 kn, β = 120°)")
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+
+
+def plot_posterior(posterior, truth: dict, path: Path) -> None:
+    """Prior and Laplace posterior of each parameter, with the truth."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, len(posterior.names), figsize=(12, 3.8), constrained_layout=True)
+    for j, (ax, prior) in enumerate(zip(axes, posterior.priors, strict=True)):
+        s_u = np.sqrt(posterior.working_covariance[j, j])
+        if prior.log:
+            x = np.exp(np.linspace(np.log(prior.mean) - 3 * prior.std, np.log(prior.mean) + 3 * prior.std, 400))
+            u, centre = np.log(x), np.log(posterior.value[j])
+            jac = 1 / x
+        else:
+            lo, hi = prior.mean - 3 * prior.std, prior.mean + 3 * prior.std
+            x = np.linspace(min(lo, posterior.lower[j]), max(hi, posterior.upper[j]), 400)
+            u, centre, jac = x, posterior.value[j], np.ones_like(x)
+        pdf_prior = np.exp(-0.5 * ((u - prior.centre) / prior.std) ** 2) / (prior.std * np.sqrt(2 * np.pi)) * jac
+        pdf_post = np.exp(-0.5 * ((u - centre) / s_u) ** 2) / (s_u * np.sqrt(2 * np.pi)) * jac
+        ax.plot(x, pdf_prior, color="0.5", label="prior")
+        ax.plot(x, pdf_post, color="C0", label="posterior (Laplace)")
+        ax.axvspan(posterior.lower[j], posterior.upper[j], color="C0", alpha=0.15, label="95 % interval")
+        ax.axvline(truth[prior.name], color="k", ls="--", lw=1, label="truth")
+        ax.set_xlabel(LABELS[prior.name])
+        ax.set_ylabel("probability density [1/unit]")
+        ax.set_title(f"{prior.name}: {posterior.value[j]:.3g} ({posterior.identifiability.verdict[prior.name]})",
+                     fontsize=10)
+        ax.grid(alpha=0.3)
+    axes[0].legend(loc="upper left", fontsize=8)
+    fig.suptitle(f"Joint estimate from {posterior.observed.size} noisy P90 measurements (3-h records)")
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+
+
+def report(result) -> str:
+    """The four conclusions as text."""
+    lines = ["1. one measurement (V_P90 at the tip in SS1) is reproduced by: "
+             + ", ".join(f"{n} = {r[0]}" for n, r in result["roots"].items() if r[0])]
+    lines.append("2. with SS2 as well, the values agree for: "
+                 + ", ".join(n for n, ok in result["two_sea_states"].items() if ok)
+                 + "; a loading parameter that disagrees is excluded (damping_roll is sea-state dependent)")
+    lines.append("3. with the roll angle as well (SS1), the values agree only for: "
+                 + ", ".join(n for n, ok in result["two_responses"].items() if ok))
+    post = result["posterior"]
+    lines.append(f"4. joint estimate from {post.observed.size} noisy measurements:")
+    for j, name in enumerate(post.names):
+        lines.append(f"   {name}: {post.value[j]:.4g} {PARAMETERS[name].units} (95 % {post.lower[j]:.4g} – "
+                     f"{post.upper[j]:.4g}), {post.identifiability.verdict[name]}")
+    lines.append(f"   Fisher rank {post.identifiability.rank} of {len(post.names)}, condition "
+                 f"{post.identifiability.condition:.3g}, correlated pairs {post.identifiability.correlated}")
+    return "\n".join(lines)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="linear roll damping and fewer values (about 1 min)")
+    parser.add_argument("--out", type=Path, default=FIGURES, help="folder for the figures")
+    args = parser.parse_args()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", sk.SeakeepWarning)
+        print(report(run(args.quick, args.out)))
+
+
+if __name__ == "__main__":
+    main()
