@@ -10,15 +10,20 @@
   :func:`measurement_noise` — the sampling noise of a statistic from a record of finite length.
 """
 
+from ._damping import TuningResult, tune_damping
 from ._estimate import Identifiability, Posterior, Prior, estimate, estimate_function
+from ._identification import Identification
+from ._identify import identify
 from ._measurement import Measurement
 from ._model import TuningModel
 from ._noise import measurement_noise, record_noise
+from ._output import plot_sensitivity, plot_sweep, ranking, ranking_by_heading, write_rankings
 from ._parameters import CATEGORIES, PARAMETERS, Parameter, parameter
 from ._predict import predict
 from ._statistic import STATISTICS
 from ._sweep import sweep
 
-__all__ = ["CATEGORIES", "PARAMETERS", "STATISTICS", "Identifiability", "Measurement", "Parameter", "Posterior",
-           "Prior", "TuningModel", "estimate", "estimate_function", "measurement_noise", "parameter", "predict",
-           "record_noise", "sweep"]
+__all__ = ["CATEGORIES", "PARAMETERS", "STATISTICS", "Identifiability", "Identification", "Measurement", "Parameter",
+           "Posterior", "Prior", "TuningModel", "TuningResult", "estimate", "estimate_function", "identify",
+           "measurement_noise", "parameter", "plot_sensitivity", "plot_sweep", "predict", "ranking",
+           "ranking_by_heading", "record_noise", "sweep", "tune_damping", "write_rankings"]
