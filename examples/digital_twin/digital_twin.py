@@ -23,11 +23,10 @@ import warnings
 from pathlib import Path
 
 import numpy as np
-from scipy.optimize import brentq
 
 import seakeep_core as sk
 from seakeep_core.factories import response
-from seakeep_core.tuning import PARAMETERS, Measurement, Prior, TuningModel, estimate, predict
+from seakeep_core.tuning import PARAMETERS, Measurement, Prior, TuningModel, estimate, identify, predict
 
 HERE = Path(__file__).resolve().parent
 ANALYSIS = HERE.parent / "monohull" / "analysis.toml"
@@ -39,6 +38,7 @@ BASE_GMT = 0.71                   # m, the analysis file's
 TRUE_GMT = 0.80                   # m: the "real" ship is 0.09 m stiffer than the model
 TRUE_DAMPING = 0.08               # additional roll damping of the truth in step 4 (fraction of critical)
 RANGES = {"gmt": (0.45, 1.3), "damping_roll": (0.0, 0.3), "xcg": (52.0, 64.0)}
+TOLERANCE = 0.02                  # identified values agree within 2 % of the range (refined-grid jitter, below)
 
 
 def sea(hs: float, tp: float) -> sk.SeaState:
@@ -52,12 +52,15 @@ SS1, SS2 = sea(3.0, 14.0), sea(3.0, 9.8)   # seed 002: Tz 10 s (Tp ≈ 14 s) and
 def base_model(quick: bool = False) -> TuningModel:
     """The monohull of examples/monohull/analysis.toml with the heave velocity at the tip, at 10 kn.
 
-    Solved on the database's frequency grid (``refine=False``): the refined grid moves with the resonances,
-    and that jitters the statistics by about 1e-4 relative between nearby parameter values (measured:
-    V_P90 at the tip for GMT 0.7000/0.7002/0.7004/0.7010 m steps of +1.49e-4, +1.50e-4, +3.3e-4 m/s
-    against +1.46e-4 ×(1, 1, 3) without), enough to move a root of a weakly sensitive statistic by
-    several cm of GMT. ``quick``: Ikeda's roll damping replaced by 5 % of critical, linear (one solve for
-    all sea states), and only the wave headings the measurements need.
+    Solved on the database's frequency grid (``refine=False``), for two reasons: (a) the refined grid moves
+    with the resonances, which jitters the statistics by about 1e-4 relative between nearby parameter values
+    (measured: V_P90 at the tip for GMT 0.7000/0.7002/0.7004/0.7010 m steps of +1.49e-4, +1.50e-4,
+    +3.3e-4 m/s against +1.46e-4 × (1, 1, 3) on the database grid), enough to move a root of a weakly
+    sensitive statistic by centimetres of GMT; (b) at forward speed the refined solve of a TuningModel
+    currently fails (its zero-speed resonance probe is asked of the database prepared at the measured
+    speeds). Truth and model use the same grid, so the conclusions are unaffected. ``quick``: Ikeda's roll
+    damping replaced by 5 % of critical, linear (one solve for all sea states), and only the wave headings
+    the measurements need.
     """
     model = TuningModel.from_analysis(ANALYSIS)
     tip = response("point_velocity", point=TIP, axis="z", label="vel_z@tip")
@@ -86,30 +89,10 @@ def measure(model, items, *, rng=None, duration: float = 10800.0) -> list[Measur
                         duration=duration, name=m.name, std=s) for m, v, s in zip(plain, values, std, strict=True)]
 
 
-def identify_one(model, name: str, measurement: Measurement, n_scan: int) -> list[float]:
-    """Values of parameter ``name`` in RANGES reproducing ``measurement`` (scan, then brentq per sign change)."""
-    low, high = RANGES[name]
-    grid = np.linspace(low, high, n_scan)
-
-    def error(v):
-        return predict(model.with_values({name: float(v)}), [measurement])[0] - measurement.value
-
-    errors = np.array([error(v) for v in grid])
-    roots = []
-    for i in np.flatnonzero(np.sign(errors[:-1]) * np.sign(errors[1:]) <= 0):
-        roots.append(float(brentq(error, grid[i], grid[i + 1], xtol=1e-4 * (high - low))))
-    return sorted(set(np.round(roots, 6)))
-
-
-def identification(model, measurements, n_scan: int) -> dict:
-    """{parameter: [roots per measurement]} for the three candidates of seed 002."""
-    return {name: [identify_one(model, name, m, n_scan) for m in measurements] for name in RANGES}
-
-
-def agree(roots_a, roots_b, name: str) -> bool:
-    """True when the two measurements share a value of ``name`` within 2 % of its range."""
-    tol = 0.02 * (RANGES[name][1] - RANGES[name][0])
-    return any(abs(a - b) <= tol for a in roots_a for b in roots_b)
+def roots(ident, name: str) -> list[list[float]]:
+    """The values of ``name`` reproducing each measurement of an :class:`~seakeep_core.tuning.Identification`."""
+    table = ident.table["roots"].sel(parameter=name).values
+    return [[float(r) for r in row[np.isfinite(row)]] for row in table]
 
 
 def joint_estimate(model, rng, quick: bool):
@@ -127,19 +110,18 @@ def joint_estimate(model, rng, quick: bool):
 
 def run(quick: bool = False, out: Path | None = None, seed: int = 1) -> dict:
     """Steps 1–4; returns the identified values, verdicts and the posterior; writes the figures to ``out``."""
-    n_scan = 5 if quick else 9
+    n_scan = 7 if quick else 13
     model = base_model(quick)
     truth = model.with_values({"gmt": TRUE_GMT})
     v1, v2, r1 = measure(truth, [("V_P90 SS1", "vel_z@tip", SS1, HEADING_DEG),
                                  ("V_P90 SS2", "vel_z@tip", SS2, HEADING_DEG),
                                  ("roll P90 SS1", "roll", SS1, HEADING_DEG)])
-    roots = identification(model, [v1, v2, r1], n_scan)
-    one_measurement = {n: bool(r[0]) for n, r in roots.items()}
-    sea_states = {n: agree(r[0], r[1], n) for n, r in roots.items()}
-    responses = {n: agree(r[0], r[2], n) for n, r in roots.items()}
+    steps = {key: identify(model, ms, RANGES, n_scan=n_scan, tolerance=TOLERANCE, xtol=1e-4, rtol=1e-6)
+             for key, ms in (("one_measurement", [v1]), ("two_sea_states", [v1, v2]), ("two_responses", [v1, r1]))}
     posterior, measured = joint_estimate(model, np.random.default_rng(seed), quick)
-    result = {"roots": roots, "one_measurement": one_measurement, "two_sea_states": sea_states,
-              "two_responses": responses, "posterior": posterior, "measured": measured}
+    result = {key: {n: ident.verdict(n) for n in RANGES} for key, ident in steps.items()}
+    result.update(roots={n: roots(steps["two_sea_states"], n) + roots(steps["two_responses"], n)[1:]
+                         for n in RANGES}, posterior=posterior, measured=measured, identification=steps)
     if out is not None:
         out.mkdir(parents=True, exist_ok=True)
         plot_identification(result, out / "digital_twin_identification.png")
@@ -217,13 +199,13 @@ def plot_posterior(posterior, truth: dict, path: Path) -> None:
 
 def report(result) -> str:
     """The four conclusions as text."""
-    lines = ["1. one measurement (V_P90 at the tip in SS1) is reproduced by: "
-             + ", ".join(f"{n} = {r[0]}" for n, r in result["roots"].items() if r[0])]
-    lines.append("2. with SS2 as well, the values agree for: "
-                 + ", ".join(n for n, ok in result["two_sea_states"].items() if ok)
-                 + "; a loading parameter that disagrees is excluded (damping_roll is sea-state dependent)")
-    lines.append("3. with the roll angle as well (SS1), the values agree only for: "
-                 + ", ".join(n for n, ok in result["two_responses"].items() if ok))
+    def show(key):
+        return ", ".join(f"{n}: {v}" for n, v in result[key].items())
+
+    lines = ["1. one measurement (V_P90 at the tip in SS1) — " + show("one_measurement") + "; values: "
+             + ", ".join(f"{n} = {', '.join(f'{x:.4g}' for x in r[0]) or 'none'}" for n, r in result["roots"].items()),
+             "2. V_P90 at the tip in SS1 and SS2 — " + show("two_sea_states"),
+             "3. V_P90 at the tip and roll P90 in SS1 — " + show("two_responses")]
     post = result["posterior"]
     lines.append(f"4. joint estimate from {post.observed.size} noisy measurements:")
     for j, name in enumerate(post.names):

@@ -30,22 +30,24 @@ def result():
 
 
 def test_one_measurement_does_not_identify(result):
-    """(1) GMT, roll damping and XCG each reproduce V_P90 at the tip in SS1; GMT's value is the truth (1e-3 m)."""
+    """(1) GMT, roll damping and XCG each reproduce V_P90 at the tip in SS1 (identify: "untested", a root each);
+    GMT's value is the truth (1e-3 m)."""
     module, r = result
-    assert all(r["one_measurement"].values())
+    assert r["one_measurement"] == {"gmt": "untested", "damping_roll": "untested", "xcg": "untested"}
     assert r["roots"]["gmt"][0] == pytest.approx([module.TRUE_GMT], abs=1e-3)
 
 
 def test_two_sea_states_exclude_xcg(result):
-    """(2) With SS2 too, GMT's two values agree and XCG's do not (a loading parameter must agree)."""
+    """(2) With SS2 too, GMT's two values agree and XCG's do not (a loading parameter must agree); roll damping,
+    sea-state dependent, cannot be tested by another sea state (seed 002 Table 6)."""
     _, r = result
-    assert r["two_sea_states"]["gmt"] and not r["two_sea_states"]["xcg"]
+    assert r["two_sea_states"] == {"gmt": "consistent", "damping_roll": "untested", "xcg": "inconsistent"}
 
 
 def test_two_response_types_identify_gmt(result):
     """(3) V_P90 at the tip and roll P90 in SS1: only GMT's values agree."""
     _, r = result
-    assert r["two_responses"] == {"gmt": True, "damping_roll": False, "xcg": False}
+    assert r["two_responses"] == {"gmt": "consistent", "damping_roll": "inconsistent", "xcg": "inconsistent"}
 
 
 def test_joint_estimate_recovers_gmt_and_damping(result):
