@@ -36,6 +36,12 @@ def _parser() -> argparse.ArgumentParser:
     voy.add_argument("--overwrite", action="store_true",
                      help="replace the output folder even if seakeep did not write it")
     voy.add_argument("--quiet", action="store_true", help="no progress bar")
+    tune = sub.add_parser("tune", help="tune model parameters to measurements: estimate, identify or sweep")
+    tune.add_argument("tune", type=Path, help="tune TOML file")
+    tune.add_argument("--out", type=Path, default=None, help="output folder (default: <tune name>-results beside it)")
+    tune.add_argument("--overwrite", action="store_true",
+                      help="replace the output folder even if seakeep did not write it")
+    tune.add_argument("--quiet", action="store_true", help="no progress bar")
     sub.add_parser("plugins", help="list the installed plugin components")
     hydro = sub.add_parser("hydro", help="hydrodynamic databases")
     hsub = hydro.add_subparsers(dest="hydro_command", metavar="HYDRO_COMMAND")
@@ -78,6 +84,19 @@ def _cmd_voyage(args) -> int:
     vf = load_voyage(args.voyage)
     with ProgressReporter(enabled=not args.quiet) as bar:
         files = run_voyage(vf, out, progress=bar, overwrite=args.overwrite)
+    return _wrote(out, files)
+
+
+def _cmd_tune(args) -> int:
+    from ._outdir import check_output_directory, default_output_dir
+    from .tuning._file import load_tune
+    from .tuning._run import run_tune
+
+    out = args.out or default_output_dir(args.tune)
+    check_output_directory(out, overwrite=args.overwrite)  # refuse before loading anything
+    tf = load_tune(args.tune)
+    with ProgressReporter(enabled=not args.quiet) as bar:
+        files = run_tune(tf, out, progress=bar, overwrite=args.overwrite)
     return _wrote(out, files)
 
 
@@ -161,7 +180,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
     commands = {"run": _cmd_run, "validate": _cmd_validate, "plugins": _cmd_plugins, "hydro": _cmd_hydro,
-                "voyage": _cmd_voyage, "onboard": _cmd_onboard}
+                "voyage": _cmd_voyage, "tune": _cmd_tune, "onboard": _cmd_onboard}
     if args.command is None:
         parser.print_help()
         return 2

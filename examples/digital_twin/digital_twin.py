@@ -27,6 +27,7 @@ import numpy as np
 import seakeep_core as sk
 from seakeep_core.factories import response
 from seakeep_core.tuning import PARAMETERS, Measurement, Prior, TuningModel, estimate, identify, predict
+from seakeep_core.tuning._run import plot_posterior
 
 HERE = Path(__file__).resolve().parent
 ANALYSIS = HERE.parent / "monohull" / "analysis.toml"
@@ -125,8 +126,9 @@ def run(quick: bool = False, out: Path | None = None, seed: int = 1) -> dict:
     if out is not None:
         out.mkdir(parents=True, exist_ok=True)
         plot_identification(result, out / "digital_twin_identification.png")
-        plot_posterior(posterior, {"gmt": TRUE_GMT, "damping_roll": TRUE_DAMPING, "xcg": model.value("xcg")},
-                       out / "digital_twin_posterior.png")
+        plot_posterior(posterior, out / "digital_twin_posterior.png",
+                       truth={"gmt": TRUE_GMT, "damping_roll": TRUE_DAMPING, "xcg": model.value("xcg")},
+                       title=f"Joint estimate from {posterior.observed.size} noisy P90 measurements (3-h records)")
     return result
 
 
@@ -158,41 +160,6 @@ def plot_identification(result, path: Path) -> None:
         ax.grid(alpha=0.3)
         ax.set_title(f"{name}: value reproducing each measurement", fontsize=10)
     fig.suptitle("Which parameter explains the measurements? (monohull, 10 kn, β = 120°)")
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
-
-
-def plot_posterior(posterior, truth: dict, path: Path) -> None:
-    """Prior and Laplace posterior of each parameter, with the truth."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(1, len(posterior.names), figsize=(12, 3.8), constrained_layout=True)
-    for j, (ax, prior) in enumerate(zip(axes, posterior.priors, strict=True)):
-        s_u = np.sqrt(posterior.working_covariance[j, j])
-        if prior.log:
-            x = np.exp(np.linspace(np.log(prior.mean) - 3 * prior.std, np.log(prior.mean) + 3 * prior.std, 400))
-            u, centre = np.log(x), np.log(posterior.value[j])
-            jac = 1 / x
-        else:
-            lo, hi = prior.mean - 3 * prior.std, prior.mean + 3 * prior.std
-            x = np.linspace(min(lo, posterior.lower[j]), max(hi, posterior.upper[j]), 400)
-            u, centre, jac = x, posterior.value[j], np.ones_like(x)
-        pdf_prior = np.exp(-0.5 * ((u - prior.centre) / prior.std) ** 2) / (prior.std * np.sqrt(2 * np.pi)) * jac
-        pdf_post = np.exp(-0.5 * ((u - centre) / s_u) ** 2) / (s_u * np.sqrt(2 * np.pi)) * jac
-        ax.plot(x, pdf_prior, color="0.5", label="prior")
-        ax.plot(x, pdf_post, color="C0", label="posterior (Laplace)")
-        ax.axvspan(posterior.lower[j], posterior.upper[j], color="C0", alpha=0.15, label="95 % interval")
-        ax.axvline(truth[prior.name], color="k", ls="--", lw=1, label="truth")
-        ax.set_xlabel(LABELS[prior.name])
-        ax.set_ylabel("probability density [1/unit]")
-        ax.set_title(f"{prior.name}: {posterior.value[j]:.3g} ({posterior.identifiability.verdict[prior.name]})",
-                     fontsize=10)
-        ax.grid(alpha=0.3)
-    axes[0].legend(loc="upper left", fontsize=8)
-    fig.suptitle(f"Joint estimate from {posterior.observed.size} noisy P90 measurements (3-h records)")
     fig.savefig(path, dpi=130)
     plt.close(fig)
 
