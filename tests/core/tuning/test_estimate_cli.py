@@ -165,3 +165,20 @@ def test_empty_and_non_finite_measurements_exit_2(tmp_path, capsys, values):
     assert main(["tune", str(path), "--quiet"]) == 2
     assert "row 2, column 'value'" in capsys.readouterr().err
     assert not (tmp_path / "twin-results").exists()
+
+
+def test_tune_sweep_mode(tmp_path, capsys):
+    """Sweep mode (the wiring to tuning.sweep, whose numbers its own tests check): GMT over three values, roll in
+    one sea state at two headings → sweep.nc with three positive statistics, ranking CSVs, figures, summary."""
+    import xarray as xr
+
+    text = HEAD + '\n[[parameter]]\nname = "gmt"\nvalues = [12.0, 13.0, 14.0]\n[sweep]\nsea_states = ["swell"]\n' \
+                  'responses = ["roll"]\nship_heading_deg = [240.0, 270.0]\n'
+    path = _write(tmp_path, text, mode="sweep")
+    assert main(["tune", str(path), "--quiet"]) == 0
+    out = tmp_path / "twin-results"
+    assert {"sweep.nc", "ranking_roll.csv", "sensitivity.png", "sweep.png", "summary.md"} <= {p.name for p in
+                                                                                             out.iterdir()}
+    with xr.open_dataset(out / "sweep.nc", engine="h5netcdf") as ds:
+        values = ds["statistic"].sel(parameter="gmt").values
+    assert values.shape[0] == 3 and (values > 0).all()
