@@ -182,3 +182,14 @@ def test_tune_sweep_mode(tmp_path, capsys):
     with xr.open_dataset(out / "sweep.nc", engine="h5netcdf") as ds:
         values = ds["statistic"].sel(parameter="gmt").values
     assert values.shape[0] == 3 and (values > 0).all()
+
+
+def test_tune_never_replaces_a_folder_it_did_not_write(tmp_path, capsys):
+    """A user's folder in the way: exit 2 before loading anything, the user's file intact (docs/analysis-file.md)."""
+    path = _write(tmp_path, HEAD + PRIORS)
+    out = tmp_path / "twin-results"
+    out.mkdir()
+    (out / "notes.txt").write_text("mine", encoding="utf-8")
+    assert main(["tune", str(path), "--quiet"]) == 2
+    assert "seakeep did not write" in capsys.readouterr().err
+    assert (out / "notes.txt").read_text(encoding="utf-8") == "mine"
