@@ -53,9 +53,8 @@ def resonance_omegas(rao, dof: str, heading_index: int, speed_index: int) -> np.
         return np.empty(0)
     f = np.abs(rao.encounter_omega.values[:, heading_index, speed_index]) - 2 * np.pi / tn
     w = rao.omega
-    i = np.flatnonzero(np.sign(f[:-1]) * np.sign(f[1:]) <= 0)
-    i = i[f[i] != f[i + 1]]
-    return w[i] - f[i] * (w[i + 1] - w[i]) / (f[i + 1] - f[i])
+    i = np.flatnonzero(np.sign(f[:-1]) * np.sign(f[1:]) < 0)  # strict sign changes; roots on a node once
+    return np.sort(np.concatenate([w[f == 0], w[i] - f[i] * (w[i + 1] - w[i]) / (f[i + 1] - f[i])]))
 
 
 def _mark_peaks(ax, rao, dof, j, speed_index, values, color) -> None:

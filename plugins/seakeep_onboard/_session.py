@@ -111,7 +111,8 @@ class OnboardSession:
         sea = analysis.sea_states.get(analysis.linearise_in) if analysis.linearise_in else None
         rao = sk.solve_motions(analysis.hydrodb, analysis.loading, damping=analysis.damping, speeds=speeds,
                                headings=analysis.headings, omegas=analysis.omegas, sea_state=sea,
-                               roll_amplitude=analysis.roll_amplitude, speed_method=analysis.speed_method)
+                               roll_amplitude=analysis.roll_amplitude, speed_method=analysis.speed_method,
+                               refine=analysis.refine)
         progress("response transfers", 2, steps)
         labels = sorted({c.response for c in analysis.criteria.criteria})
         by_key = {r.key: r for r in analysis.responses}

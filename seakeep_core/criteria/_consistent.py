@@ -156,7 +156,7 @@ def limiting_hs_consistent(criteria, responses, hydrodb, loading, *, damping, pe
                            spectrum="issc", period_kind: str = "tp", ship_headings=np.pi, speeds=(0.0,),
                            wave_direction: float = 0.0, omegas=None, speed_method: str = "stf",
                            steepness: float | None = 0.1, steepness_tp_ratio: float | None = None, g: float = 9.81,
-                           tolerance: float = 1e-4, max_iterations: int = 60, refine: bool = False,
+                           tolerance: float = 1e-4, max_iterations: int = 60, refine: bool = True,
                            energy_tolerance: float = 1e-2,
                            progress: Callable[[int, int], None] | None = None) -> xr.Dataset:
     """Limiting significant wave heights with the RAO stochastically linearised in each limiting sea state.

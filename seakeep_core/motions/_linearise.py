@@ -121,8 +121,7 @@ def linearise(system, *, fixed_damping, models, sea_state, roll_amplitude, toler
             f"state {_sea_state_name(sea_state)} at heading {np.rad2deg(system.heading[j]):.1f} deg, speed "
             f"{system.speed[s]:.3g} m/s (relative tolerance {tolerance}); raise max_iterations or check the "
             "damping model")
-    lin.evaluate(sigma)  # σ_φ/σ_φ̇ at the converged point
-    roll_std = sigma * lin.ratio
+    roll_std = sigma * lin.ratio  # σ_φ/σ_φ̇ of the last evaluation, which was at the converged point
     # each column at its own statistics: one solve of the whole grid, with the models' own damping()
     ctx = system.context(roll_velocity_std=sigma[None], roll_std=roll_std[None])
     b = fixed_damping + sum(model.damping(ctx) for model in models)

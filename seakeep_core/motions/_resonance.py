@@ -30,13 +30,14 @@ MAX_ADDED = 2
 #: a resonance whose DOF responds (is excited) below this fraction of its largest value is ignored
 NEGLIGIBLE = 1e-2
 _OSCILLATING = ("heave", "roll", "pitch")
+#: at most this many points of the fine grid on which the encounter roots are located
+FINE_POINTS = 4000
 
 
 def resonances(omega, heading, speed, natural_omega: dict, depth: float, g: float):
     """Wave frequencies [rad/s] with |ωe| = ωn: a list of (dof index, heading index, speed index, ω, dωe/dω)."""
-    fine = np.linspace(omega[0], omega[-1], 40 * omega.size)
+    fine = np.linspace(omega[0], omega[-1], min(40 * omega.size, FINE_POINTS))
     we = encounter_frequency(fine[:, None, None], heading[None, :, None], speed[None, None, :], depth, g)
-    slope = np.gradient(we, fine, axis=0)
     out = []
     for name, wn in natural_omega.items():
         if not np.isfinite(wn):
@@ -49,7 +50,8 @@ def resonances(omega, heading, speed, natural_omega: dict, depth: float, g: floa
                 continue
             t = f0 / (f0 - f1)
             root = fine[i] + t * (fine[i + 1] - fine[i])
-            out.append((DOFS.index(name), int(h), int(s), float(root), float(slope[i, h, s])))
+            slope = (we[i + 1, h, s] - we[i, h, s]) / (fine[i + 1] - fine[i])  # dωe/dω across the root
+            out.append((DOFS.index(name), int(h), int(s), float(root), float(slope)))
     return out
 
 
@@ -100,24 +102,23 @@ def refined_grid(omega, heading, speed, natural_omega, damping_at, stiffness, de
     order = np.argsort(x[inside])
     x, h = x[inside][order], h[inside][order]
     factor = 0.5
-    kept = _thin(x, factor * h)
-    while kept.size > MAX_ADDED * omega.size:  # too many resonances: coarsen every cluster alike
+    keep = _thin(x, factor * h)
+    while keep.size > MAX_ADDED * omega.size:  # too many resonances: coarsen every cluster alike
         factor *= 1.5
-        kept = _thin(x, factor * h)
-    gap = np.min(np.abs(kept[:, None] - omega[None, :]), axis=1)
-    return np.union1d(omega, kept[gap >= 0.5 * factor * h[np.searchsorted(x, kept)]])
+        keep = _thin(x, factor * h)
+    x, h = x[keep], h[keep]
+    gap = np.min(np.abs(x[:, None] - omega[None, :]), axis=1)
+    return np.union1d(omega, x[gap >= 0.5 * factor * h])
 
 
 def _thin(x: np.ndarray, tol: np.ndarray) -> np.ndarray:
-    """Sorted ``x`` without points closer to the previously kept one than the smaller of their ``tol``."""
-    if x.size == 0:
-        return x
-    out, last = [x[0]], tol[0]
-    for v, t in zip(x[1:], tol[1:], strict=True):
-        if v - out[-1] >= min(t, last):
-            out.append(v)
-            last = t
-    return np.asarray(out)
+    """Indices of sorted ``x`` without points closer to the previously kept one than the smaller of their ``tol``."""
+    out, last, prev = [], 0.0, -np.inf
+    for i, (v, t) in enumerate(zip(x.tolist(), tol.tolist(), strict=True)):
+        if v - prev >= min(t, last) or not out:
+            out.append(i)
+            prev, last = v, t
+    return np.asarray(out, dtype=int)
 
 
 def warn_thin_peaks(system, additional_damping, xi, stacklevel: int = 4) -> None:

@@ -23,9 +23,11 @@ MIN_ENCOUNTER_OMEGA = 1e-3
 
 
 def _default_headings(db) -> np.ndarray:
+    """The database's headings [rad], a 0–π set mirrored to 0–2π (as :meth:`HydroDB.expand_headings`)."""
     h = db.dataset["heading"].values
     if h.max() <= np.pi + 1e-9:
-        h = db.expand_headings().dataset["heading"].values
+        own = np.isclose(h, 0.0, atol=1e-9) | np.isclose(h, np.pi, atol=1e-9)  # 0 and π are their own mirrors
+        h = np.sort(np.concatenate([h, np.mod(2 * np.pi - h[~own], 2 * np.pi)]))
     return h
 
 
@@ -181,7 +183,7 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
                   speed_method: str = "stf", tolerance: float = 1e-4, max_iterations: int = 50,
                   speeds_kn=None, headings_deg=None, roll_amplitude_deg=None,
                   checks: PhysicalChecks | None = DEFAULT_CHECKS, restrained=(), external_stiffness=None,
-                  external_damping=None, external_point=None, refine: bool = False) -> MotionRAO:
+                  external_damping=None, external_point=None, refine: bool = True) -> MotionRAO:
     """Motion RAOs from (−ωe²(M + A(ωe)) + iωe(B(ωe) + B_add) + C) ξ = F(ω, β, U).
 
     Parameters
@@ -277,7 +279,7 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
 
 
 def prepare_system(hydrodb, loading, *, damping=(), speeds=(0.0,), headings=None, omegas=None,
-                   speed_method: str = "stf", restraints: dict | None = None, refine: bool = False,
+                   speed_method: str = "stf", restraints: dict | None = None, refine: bool = True,
                    checks: PhysicalChecks | None = None):
     """Check the inputs of :func:`solve_motions` and assemble the equations of motion.
 
@@ -340,12 +342,28 @@ def _refined(db, loading, omega, heading, speeds, speed_method, restraints, fixe
     def damping_at(dof, w):
         return float(np.interp(w, omega, b[:, dof, dof]))
 
-    from ._resonance import _significant
-
-    force = excitation_on_grid(probe.db_speed, omega, heading, np.array([0.0]))  # (w, h, 1, 6): who is excited
-    excited = np.broadcast_to(_significant(force), (heading.size, np.size(speeds), 6))
+    excited = np.broadcast_to(_excited(probe.db_speed, heading)[:, None], (heading.size, np.size(speeds), 6))
     return refined_grid(omega, heading, speeds, natural, damping_at, probe.stiffness, db.water_depth, db.g,
                         excited=excited)
+
+
+def _excited(db, heading) -> np.ndarray:
+    """(n_h, 6) mask of the DOFs the zero-speed waves excite at each heading [rad] (who needs a refined peak).
+
+    From the peak over ω of |F| on the database's own headings (mirrored to 0–2π: |F| is symmetric), linearly
+    interpolated (periodic) to ``heading``; a DOF is excited above :data:`._resonance.NEGLIGIBLE` of its
+    largest value, as :func:`._resonance._significant`.
+    """
+    from ._resonance import NEGLIGIBLE
+
+    f = db.dataset["excitation"].isel(speed=0).transpose("heading", "omega", "influenced_dof").values
+    peak = np.abs(f).max(axis=1)  # (n_hdb, 6)
+    h = db.dataset["heading"].values
+    if h.max() <= np.pi + 1e-9:
+        own = np.isclose(h, 0.0, atol=1e-9) | np.isclose(h, np.pi, atol=1e-9)
+        h, peak = np.concatenate([h, 2 * np.pi - h[~own]]), np.concatenate([peak, peak[~own]])
+    at = np.stack([np.interp(np.mod(heading, 2 * np.pi), h, peak[:, d], period=2 * np.pi) for d in range(6)], -1)
+    return at > NEGLIGIBLE * np.maximum(at.max(axis=0, keepdims=True), 1e-300)
 
 
 def _damping_array(system: MotionSystem, b: np.ndarray) -> xr.DataArray:

@@ -86,12 +86,16 @@ def test_refinement_covers_every_encounter_root_at_forward_speed():
         assert abs(encounter_frequency(root, rao.heading[h], 5.0, np.inf, 9.81)) == pytest.approx(wn, rel=1e-4)
 
 
-def test_refinement_is_opt_in_and_explicit_grids_are_kept():
-    """By default (refine=False) the solve is on the database grid, with the warning; an explicit omegas= grid is
-    solved as given even with refine=True."""
+def test_refinement_is_the_default_and_explicit_grids_are_kept():
+    """By default (refine=True) the database grid is refined and the solve does not warn; refine=False solves on
+    the database grid, with the warning; an explicit omegas= grid is solved as given even with refine=True."""
     lc = _loading()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", sk.SeakeepWarning)
+        default = sk.solve_motions(_db(COARSE), lc)
+    assert default.omega.size > COARSE.size and np.all(np.isin(COARSE, default.omega))
     with pytest.warns(sk.SeakeepWarning, match="half-power bandwidth"):
-        rao = sk.solve_motions(_db(COARSE), lc)
+        rao = sk.solve_motions(_db(COARSE), lc, refine=False)
     np.testing.assert_array_equal(rao.omega, COARSE)
     grid = np.linspace(0.3, 1.5, 500)
     explicit = sk.solve_motions(_db(COARSE), lc, omegas=grid, refine=True)

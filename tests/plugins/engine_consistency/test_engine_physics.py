@@ -143,6 +143,7 @@ def test_box_motions_reproduce_capytaine_raos(load, solver, data_dir):
     loading = seakeep_core.LoadingCondition(mass=inertia[0, 0], cog=(0.0, 0.0, 0.0), inertia=inertia[3:, 3:],
                                             gmt=c[3, 3] / (RHO_BOX * G * volume),
                                             gml=c[4, 4] / (RHO_BOX * G * volume))
-    rao = seakeep_core.solve_motions(db, loading, headings=headings).data.sel(speed=0.0).values
+    # refine=False: Capytaine's RAOs are on the database's own frequencies
+    rao = seakeep_core.solve_motions(db, loading, headings=headings, refine=False).data.sel(speed=0.0).values
     peak = np.abs(rao_ref).max(axis=(0, 1))
     assert np.all(np.abs(rao - rao_ref).max(axis=(0, 1)) <= 1e-3 * peak)

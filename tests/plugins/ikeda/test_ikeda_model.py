@@ -152,8 +152,10 @@ def test_roll_rao_at_resonance_matches_one_dof_closed_form(s175_hydrodb):
                                        gml=206.6)
     model = Ikeda(**S175_KW)
     phi_a = np.deg2rad(8.0)
-    rao = seakeep_core.solve_motions(s175_hydrodb, lc, damping=model, roll_amplitude=phi_a, headings=[np.pi / 2])
-    bare = seakeep_core.solve_motions(s175_hydrodb, lc, headings=[np.pi / 2])
+    # refine=False: the closed form is evaluated on the database's own frequencies
+    rao = seakeep_core.solve_motions(s175_hydrodb, lc, damping=model, roll_amplitude=phi_a, headings=[np.pi / 2],
+                                     refine=False)
+    bare = seakeep_core.solve_motions(s175_hydrodb, lc, headings=[np.pi / 2], refine=False)
     ds = s175_hydrodb.dataset
     w = ds["omega"].values
     i44 = 1025.0 * S175["volume"] * (0.328 * S175["beam"]) ** 2
