@@ -6,15 +6,19 @@ criterion c, period T, ship heading ψ and speed U, the limit H solves
 
     H = h_c(H),   h_c(H) = the linear limit of c with the roll damping linearised in the sea (H, T)
 
-(utilisation H / h_c(H) = 1). Utilisation rises with H, so the root is unique; it is bracketed by
-expanding from the one-linearisation value and found by a vectorised Illinois iteration on all
-cells at once. Each h_c(H) evaluation holds the inner stochastic linearisation (σ_φ̇ = F(σ_φ̇) in
-that sea state), element-wise through the low-rank update of one factorised solve and the unit-Hs
-sea states projected once onto the RAO headings. Responses enter through their transfer, affine in
-the motions, identified once by probing each response with unit motions.
+(utilisation H / h_c(H) = 1); utilisation rises with H, so the root is unique. It is solved in the cell's
+roll-velocity standard deviation σ instead of H: given σ the damping is known, the RAO follows by the
+low-rank update of one factorised solve, and so do both the wave height H(σ) = σ / s(σ) that produces σ
+(s: σ_φ̇ per unit Hs with that damping — the stochastic linearisation's fixed point, explicit) and the
+criterion's linear limit h_c(σ). The root of log h_c(σ) = log H(σ) is bracketed by Newton steps from
+the limit without amplitude-dependent damping and found by the shared vectorised Illinois iteration
+(:mod:`seakeep_core.motions._roots`) on all cells at once, each evaluation element-wise. Responses enter
+through their transfer, affine in the motions, identified once by probing each response with unit motions.
 
-The seas are long-crested (as SKP's tables): each ship heading sees one relative wave heading,
-β = wave_direction − ψ, which is a column of the solve.
+Long-crested seas (as SKP's tables, the default): each ship heading sees one relative wave heading,
+β = wave_direction − ψ, which is a column of the solve. Short-crested seas (``spreading=``): the RAOs are
+solved on a heading grid round the circle and each cell's damping acts on every heading its spread sea
+reaches, as in :func:`~seakeep_core.solve_motions` with a sea state.
 """
 
 from __future__ import annotations
@@ -66,90 +70,107 @@ def _affine_maps(responses: Sequence, template) -> tuple[np.ndarray, np.ndarray]
 
 
 class _Cells:
-    """h_c(H) for all (criterion, period, heading, speed) cells: inner linearisation, then the linear limits."""
+    """Per (criterion, period, ship heading, speed) cell, as functions of the cell's roll-velocity std σ_φ̇:
+    the wave height H(σ) = σ / s(σ) that produces σ with the damping linearised at σ (s: σ_φ̇ per unit Hs),
+    and the linear limit h_c(σ) of the criterion with that damping.
 
-    def __init__(self, crits, resp_index, t0, lin, lowrank, projection, fixed_xi, tolerance, max_iterations):
-        self.crits, self.lowrank, self.projection, self.fixed_xi = crits, lowrank, projection, fixed_xi
-        self.t0 = t0[resp_index]  # (c, w, k, s)
-        self.lin = lin[resp_index]  # (c, w, k, s, 6)
-        self.tolerance, self.max_iterations = tolerance, max_iterations
+    Transfers are affine in the low-rank update y of the varying DOFs (ξ = ξ0 − G y, :mod:`._lowrank`), so
+    T = A − L y with A, L identified once; an evaluation is element-wise over (cell, ω, heading).
+    Long-crested (``diagonal``): ship heading j sees only the solve's column j. Short-crested: the damping of
+    cell j acts on every heading, and the cells are evaluated one criterion at a time to bound the memory.
+    """
+
+    def __init__(self, crits, resp_index, t0, lin, lowrank, projection, fixed_xi, diagonal):
+        self.crits, self.lowrank, self.projection, self.diagonal = crits, lowrank, projection, diagonal
         self.orders = projection.orders
-
-    def _roll_std(self, hs, sd, ratio):
-        roll = self.lowrank.response(sd[:, :, None], (sd * ratio)[:, :, None], dofs=[_ROLL])[..., 0]
-        m = self.projection.moments(roll[:, :, None])  # (c, p, k, s, n)
-        m0 = np.maximum(m[..., self.orders.index(0)], 0.0) * hs**2
-        m2 = np.maximum(m[..., self.orders.index(2)], 0.0) * hs**2
-        out = np.sqrt(m2)
-        return out, np.where(out > 0, np.sqrt(m0) / np.where(out > 0, out, 1.0), 1.0)
-
-    def limits(self, hs: np.ndarray) -> np.ndarray:
-        """h_c(H) [m] for trial heights ``hs`` (c, p, k, s)."""
-        from ..motions._linearise import solve_fixed_point
-
-        if self.lowrank is None:
-            xi = np.broadcast_to(self.fixed_xi, (*hs.shape[:2], *self.fixed_xi.shape))
+        if lowrank is None:
+            self.a = (t0 + np.einsum("rwhsd,whsd->rwhs", lin, fixed_xi))[resp_index]
+            self.l = None
         else:
-            state = {"ratio": np.ones(hs.shape)}
+            self.a = (t0 + np.einsum("rwhsd,whsd->rwhs", lin, lowrank.xi0))[resp_index]  # (c, w, h, s)
+            self.l = np.einsum("rwhsd,whsdn->rwhsn", lin, lowrank.g)[resp_index]  # (c, w, h, s, n)
+            self.roll_xi0, self.roll_g = lowrank.xi0[..., _ROLL], lowrank.g[..., _ROLL, :]  # roll = ξ0 − G y
+        self.ratio = None  # σ_φ / σ_φ̇ per cell from the last evaluation
+        self.limit = None  # h_c(σ) [m] per cell from the last evaluation
 
-            def evaluate(sd):
-                out, state["ratio"] = self._roll_std(hs, sd, state["ratio"])
-                return out
+    def _stats(self, values):
+        """Cell statistics (c, p, j, s) shaped to broadcast against the solve grid (w, h, s)."""
+        return values[:, :, None] if self.diagonal else values[:, :, :, None, None]
 
-            sd, _, ok = solve_fixed_point(evaluate, hs.shape, tolerance=self.tolerance * 1e-2,
-                                                   max_iterations=self.max_iterations)
-            if not np.all(ok):
-                raise ConvergenceError(f"stochastic linearisation did not converge in {self.max_iterations} "
-                                       "iterations while computing self-consistent limiting wave heights")
-            xi = self.lowrank.response(sd[:, :, None], (sd * state["ratio"])[:, :, None])  # (c, p, w, k, s, 6)
-        transfer = self.t0[:, None] + np.einsum("cwksd,cpwksd->cpwks", self.lin, xi)
-        m = self.projection.moments(transfer[:, :, None])  # (c, p, k, s, n)
-        return np.stack([crit.limiting_hs({n: m[c, ..., i] for i, n in enumerate(self.orders)})
-                         for c, crit in enumerate(self.crits)])
+    def _moments(self, transfer):
+        """Unit-Hs moments (…, p, j, s, n) of transfers (…, p, w, h, s) long-crested, (…, p, j, w, h, s) spread."""
+        return self.projection.moments(transfer[:, :, None] if self.diagonal else transfer)
+
+    def _criterion(self, c, sigma, ratio):
+        """(h_c [m], s(σ) per unit Hs [rad/s/m], σ_φ/σ_φ̇ [s]) for criterion c's cells (p, j, s)."""
+        crit = self.crits[c]
+        if self.lowrank is None:  # linear damping: the transfer does not depend on σ
+            lead = sigma.shape[1:2] if self.diagonal else sigma.shape[1:3]
+            m = self._moments(np.broadcast_to(self.a[c], (*lead, *self.a.shape[1:]))[None])[0]
+            h = crit.limiting_hs({n: m[..., i] for i, n in enumerate(self.orders)})
+            return h, np.zeros(sigma.shape[1:]), np.ones(sigma.shape[1:])
+        sd = self._stats(sigma[c][None])[0]
+        y = self.lowrank.update(self.lowrank.damping(sd, sd * self._stats(ratio[c][None])[0]))  # (p, [j], w, h, s, n)
+        transfer = self.a[c] - np.einsum("...n,...n->...", self.l[c], y)
+        m = self._moments(transfer[None])[0]
+        h = crit.limiting_hs({n: m[..., i] for i, n in enumerate(self.orders)})
+        roll = self.roll_xi0 - np.einsum("...n,...n->...", self.roll_g, y)
+        r = self._moments(roll[None])[0]
+        m0 = np.maximum(r[..., self.orders.index(0)], 0.0)
+        m2 = np.maximum(r[..., self.orders.index(2)], 0.0)
+        rate = np.sqrt(m2)
+        return h, rate, np.where(rate > 0, np.sqrt(m0) / np.where(rate > 0, rate, 1.0), 1.0)
+
+    def evaluate(self, sigma: np.ndarray):
+        """h_c(σ) [m], s(σ) [rad/s per m of Hs] and σ_φ/σ_φ̇ for roll-velocity stds ``sigma`` (c, p, j, s)."""
+        ratio = np.ones(sigma.shape) if self.ratio is None else self.ratio
+        parts = [self._criterion(c, sigma, ratio) for c in range(len(self.crits))]
+        h, rate, self.ratio = (np.stack(v) for v in zip(*parts, strict=True))
+        self.limit = h
+        return h, rate
+
+
+_EPS = 1e-9  # rad/s: the roll-velocity std at which the varying damping is (nearly) absent
 
 
 def _solve_heights(cells: _Cells, shape, *, tolerance: float, max_iterations: int, progress) -> np.ndarray:
-    """H = h(H) per cell: bracket by expansion from the one-linearisation value, then Illinois."""
-    total = max_iterations
-    x = cells.limits(np.ones(shape))  # the limit linearised at Hs = 1 m: a first estimate
-    never = ~np.isfinite(x)  # the response is zero: no limit at any Hs
-    x = np.where(never, 1.0, x)
-    fx = cells.limits(x) - x
-    lo, flo = np.where(fx >= 0, x, np.nan), np.where(fx >= 0, fx, np.nan)  # f(lo) ≥ 0 ≥ f(hi)
-    hi, fhi = np.where(fx <= 0, x, np.nan), np.where(fx <= 0, fx, np.nan)
-    trial = x
-    for _ in range(60):
-        miss_hi, miss_lo = np.isnan(hi) & ~never, np.isnan(lo) & ~never
-        if not (miss_hi.any() or miss_lo.any()):
+    """The consistent H per cell: the root in x = log σ of f(x) = log h_c(σ) − log H(σ), H(σ) = σ / s(σ).
+
+    Given σ the damping is known, so H(σ) is explicit (no inner iteration) and each evaluation is one
+    element-wise update. f decreases from +∞ (σ → 0: H → 0) with slope ≈ −1 where the damping varies little;
+    the bracket is found by Newton steps of that slope from the limit without varying damping, then Illinois.
+    """
+    from ..motions._roots import illinois
+
+    x_e = np.full(shape, np.log(_EPS))
+    h_e, rate_e = cells.evaluate(np.exp(x_e))
+    fixed = (cells.lowrank is None) | (rate_e <= 0) | ~np.isfinite(h_e)  # no varying damping, no roll, no limit
+    if np.all(fixed):
+        return h_e
+
+    def f(x):
+        h, rate = cells.evaluate(np.exp(x))
+        with np.errstate(divide="ignore"):
+            return np.where(fixed, 0.0, np.log(h) - x + np.log(np.where(rate > 0, rate, 1.0)))
+
+    a, f_a = x_e, np.where(fixed, 1.0, np.log(np.where(fixed, 1.0, h_e)) - x_e + np.log(np.where(fixed, 1.0, rate_e)))
+    b = np.where(fixed, x_e, np.log(np.where(fixed, 1.0, h_e * rate_e)))  # σ at h_e without varying damping
+    f_b = f(b)
+    for _ in range(60):  # until f(b) ≤ 0: Newton steps of slope −1, overshooting a little
+        up = ~fixed & (f_b > 0)
+        if not up.any():
             break
-        trial = np.where(miss_hi, trial * 1.25, np.where(miss_lo, trial / 1.25, trial))
-        ft = cells.limits(trial) - trial
-        for miss in (miss_hi, miss_lo):
-            lo, flo = np.where(miss & (ft >= 0), trial, lo), np.where(miss & (ft >= 0), ft, flo)
-            hi, fhi = np.where(miss & (ft <= 0), trial, hi), np.where(miss & (ft <= 0), ft, fhi)
-    lo, flo, hi, fhi = (np.where(never, 1.0, v) for v in (lo, flo, hi, fhi))
-    done = never | (np.abs(flo) <= tolerance * lo) | (np.abs(fhi) <= tolerance * hi)
-    x = np.where(np.abs(flo) <= np.abs(fhi), lo, hi)
-    last = np.zeros(shape)
-    for iteration in range(max_iterations):
-        if progress is not None:
-            progress(iteration, total)
-        if np.all(done):
-            break
-        step = np.where(flo != fhi, (lo * fhi - hi * flo) / np.where(flo != fhi, fhi - flo, 1.0), lo)
-        x = np.where(done, x, step)
-        fx = cells.limits(x) - x
-        done = done | (np.abs(fx) <= tolerance * x)
-        up = fx > 0
-        fhi = np.where(up & (last == 1), 0.5 * fhi, fhi)
-        flo = np.where(~up & (last == -1), 0.5 * flo, flo)
-        lo, flo = np.where(up, x, lo), np.where(up, fx, flo)
-        hi, fhi = np.where(up, hi, x), np.where(up, fhi, fx)
-        last = np.where(up, 1, -1)
+        a, f_a = np.where(up, b, a), np.where(up, f_b, f_a)
+        b = np.where(up, b + 1.25 * f_b + 0.05, b)
+        f_b = f(b)
+    else:
+        raise ConvergenceError("self-consistent limiting wave heights: no bracket for the roll-velocity std")
+    _, _, done = illinois(f, a, f_a, b, f_b, fixed | (f_b == 0), max_iterations=max_iterations,
+                          converged=lambda x, fx: np.abs(fx) <= tolerance, progress=progress)
     if not np.all(done):
         raise ConvergenceError(f"self-consistent limiting wave heights did not converge in {max_iterations} "
                                f"iterations (relative tolerance {tolerance})")
-    return np.where(never, np.inf, x)
+    return np.where(fixed, h_e, cells.limit)  # the last evaluation was at the roots
 
 
 def limiting_hs_consistent(criteria, responses, hydrodb, loading, *, damping, periods=SKP_PERIODS,
@@ -157,7 +178,8 @@ def limiting_hs_consistent(criteria, responses, hydrodb, loading, *, damping, pe
                            wave_direction: float = 0.0, omegas=None, speed_method: str = "stf",
                            steepness: float | None = 0.1, steepness_tp_ratio: float | None = None, g: float = 9.81,
                            tolerance: float = 1e-4, max_iterations: int = 60, refine: bool = True,
-                           energy_tolerance: float = 1e-2,
+                           energy_tolerance: float = 1e-2, spreading=None, direction=None, headings=None,
+                           restrained=(), external_stiffness=None, external_damping=None, external_point=None,
                            progress: Callable[[int, int], None] | None = None) -> xr.Dataset:
     """Limiting significant wave heights with the RAO stochastically linearised in each limiting sea state.
 
@@ -190,6 +212,17 @@ def limiting_hs_consistent(criteria, responses, hydrodb, loading, *, damping, pe
         Relative tolerance on H − h(H).
     max_iterations : int
         Iterations of the outer (wave height) iteration.
+    spreading : Spreading, optional
+        Directional spreading of the seas (``seakeep_core.spreading("cos2s", s=10)``); ``None``: long-crested.
+    direction : array_like, optional
+        Relative directions θ − ``wave_direction`` [rad] of the spread seas' direction grid (default 10° steps
+        round the circle, as :func:`unit_hs_moments`).
+    headings : array_like, optional
+        Wave headings [rad] of the RAOs in short-crested seas (default the database's, mirrored to 0–2π);
+        long-crested seas solve on β = ``wave_direction`` − ψ and refuse this argument.
+    restrained, external_stiffness, external_damping, external_point
+        Restraints of the solve: held DOFs and external 6×6 springs and dampers, as for
+        :func:`seakeep_core.solve_motions`.
     energy_tolerance : float
         Warn when the RAOs' frequency grid holds less than 1 − this fraction of a spectrum's variance (as
         :func:`unit_hs_moments`).
@@ -229,10 +262,17 @@ def limiting_hs_consistent(criteria, responses, hydrodb, loading, *, damping, pe
     order = np.argsort(beta)
     if np.any(np.diff(beta[order]) < 1e-9):
         raise InputError(f"ship_headings repeat (modulo 360°): {np.rad2deg(psi).tolist()} deg")
+    if spreading is None and headings is not None:
+        raise InputError("headings= is for short-crested seas (spreading=); long-crested seas solve on "
+                         "wave_direction − ship_headings")
+    diagonal = spreading is None  # long-crested: ship heading j sees the solve's column j only
+    restraints = {"restrained": restrained, "external_stiffness": external_stiffness,
+                  "external_damping": external_damping, "external_point": external_point}
     system, _, varying, b_fixed = prepare_system(hydrodb, loading, damping=damping, speeds=speeds,
-                                                 headings=beta[order], omegas=omegas, speed_method=speed_method,
-                                                 refine=refine)
+                                                 headings=beta[order] if diagonal else headings, omegas=omegas,
+                                                 speed_method=speed_method, restraints=restraints, refine=refine)
     sea, periods = unit_hs_sea_states(periods, spectrum=spectrum, period_kind=period_kind, omega=system.omega,
+                                      spreading=spreading, direction=direction,
                                       wave_direction=float(wave_direction), energy_tolerance=energy_tolerance)
     if np.any(np.diff(periods) <= 0):
         raise InputError(f"periods must be increasing, got {periods.tolist()}")
@@ -245,7 +285,7 @@ def limiting_hs_consistent(criteria, responses, hydrodb, loading, *, damping, pe
     lowrank = LowRankSystem(system, b_fixed, varying) if varying else None
     fixed_xi = system.solve(b_fixed) if lowrank is None else None
     cells = _Cells(crits, [used.index(c.response) for c in crits], t0, lin, lowrank, projection, fixed_xi,
-                   tolerance, max_iterations)
+                   projection.diagonal)
     shape = (len(crits), periods.size, psi.size, system.speed.size)
     heights = _solve_heights(cells, shape, tolerance=tolerance, max_iterations=int(max_iterations),
                              progress=progress)

@@ -67,32 +67,21 @@ class _Linearisation:
 
 
 def solve_fixed_point(evaluate, shape, *, tolerance: float, max_iterations: int):
-    """Vectorised Illinois iteration for x = F(x) with F ≥ 0 decreasing.
+    """x = F(x) with F ≥ 0 decreasing, element-wise, by the shared Illinois iteration (:mod:`._roots`).
 
     Returns ``(x, iterations, converged)``. With f(x) = F(x) − x the bracket is a = ε (f > 0 unless
     there is no response at all) and b = F(ε) (f ≤ 0 because F(F(ε)) ≤ F(ε)).
     """
+    from ._roots import illinois
+
     a = np.full(shape, _EPS)
     f_a = evaluate(a) - a
     zero = f_a <= 0  # no response at all (e.g. roll in head seas): the root is F(ε) ≈ 0
     b = np.maximum(f_a + a, 2 * _EPS)
     f_b = np.minimum(evaluate(b) - b, 0.0)
-    last = np.zeros(shape)  # +1: a was replaced last step, −1: b was replaced
-    x = b.copy()
-    done = zero | (f_b == 0)
-    for iteration in range(1, max_iterations + 1):
-        if np.all(done):
-            return np.where(zero, 0.0, x), iteration, done
-        x = np.where(done, x, (a * f_b - b * f_a) / np.where(f_b != f_a, f_b - f_a, 1.0))
-        f_x = evaluate(x) - x
-        done = done | (np.abs(f_x) <= tolerance * x)
-        positive = f_x > 0
-        f_b = np.where(positive & (last == 1), 0.5 * f_b, f_b)
-        f_a = np.where(~positive & (last == -1), 0.5 * f_a, f_a)
-        a, f_a = np.where(positive, x, a), np.where(positive, f_x, f_a)
-        b, f_b = np.where(positive, b, x), np.where(positive, f_b, f_x)
-        last = np.where(positive, 1, -1)
-    return np.where(zero, 0.0, x), max_iterations, done
+    x, iterations, done = illinois(lambda x: evaluate(x) - x, a, f_a, b, f_b, zero | (f_b == 0),
+                                   converged=lambda x, f: np.abs(f) <= tolerance * x, max_iterations=max_iterations)
+    return np.where(zero, 0.0, x), iterations, done
 
 
 def linearise(system, *, fixed_damping, models, sea_state, roll_amplitude, tolerance, max_iterations, all_models):

@@ -71,7 +71,7 @@ class LowRankSystem:
                 total = total + full
         return total
 
-    def _update(self, b):
+    def update(self, b):
         """y of the Woodbury update for the damping block ``b`` (*batch, w, h, s, n, n)."""
         iwe = self.iwe[..., None, None]
         xi_d = self.xi0[..., self.dofs]
@@ -90,5 +90,5 @@ class LowRankSystem:
         b = self.damping(roll_velocity_std, roll_std)
         if self.iwe_g is not None and dofs == list(self.dofs):  # ξ_D = ξ0_D / (1 + iωe b G_DD)
             return (self.xi0_d / (1.0 + self.iwe_g * b[..., 0, 0]))[..., None]
-        y = self._update(b)
+        y = self.update(b)
         return self.xi0[..., dofs] - np.einsum("...ij,...j->...i", self.g[..., dofs, :], y)

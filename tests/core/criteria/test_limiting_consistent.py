@@ -44,7 +44,7 @@ def _case():
     return db, lc, damping, responses, criteria
 
 
-def _brute_force(db, lc, damping, responses, crit, period, psi):
+def _brute_force(db, lc, damping, responses, crit, period, psi, **restraints):
     """Bisection on utilisation(Hs) = 1, re-solving the motions with the damping linearised at every trial Hs."""
     unit, _ = unit_hs_sea_states([period], spectrum="issc", period_kind="tp", omega=db.omega)
     beta = np.mod(-psi, 2 * np.pi)
@@ -53,7 +53,7 @@ def _brute_force(db, lc, damping, responses, crit, period, psi):
     def utilisation(hs):
         sea = GridSeaState(unit.omega, unit.direction, unit.variance[0] * hs**2)
         rao = sk.solve_motions(db, lc, damping=damping, headings=[beta], sea_state=sea, tolerance=1e-10,
-                               refine=False)
+                               refine=False, **restraints)
         m = sk.response_moments(response.transfer(rao), sea, ship_heading=psi, speed=0.0,
                                 orders=crit.required_orders)
         return float(crit.utilisation({n: m.sel(order=n).values.ravel() for n in crit.required_orders})[0])
@@ -83,6 +83,82 @@ def test_consistent_limits_equal_brute_force_bisection():
                 assert got == pytest.approx(expected, rel=1e-3), (period, np.rad2deg(psi[j]), crit.key)
 
 
+B1, B2 = 2e5, 4e7  # the quadratic roll damping of _case(): B_eq = B1 + √(8/π) σ_φ̇ B2 (Roberts & Spanos)
+
+
+def _brute_force_spread(db, lc, damping, responses, crit, unit, psi):
+    """Bisection on utilisation(Hs) = 1 in a short-crested sea, two independent steps at every trial Hs:
+    solve_motions' stochastic linearisation in that sea gives σ_φ̇ of the column at β = −ψ, then the RAOs on all
+    headings are re-solved with the closed-form equivalent damping B1 + √(8/π) σ_φ̇ B2 as a linear damping, and the
+    statistics kernel integrates the spread sea at ship heading ψ."""
+    headings = db.dataset["heading"].values
+    j = int(np.argmin(np.abs(np.mod(-psi, 2 * np.pi) - headings)))
+    response = next(r for r in responses if r.key == crit.response)
+
+    def utilisation(hs):
+        sea = GridSeaState(unit.omega, unit.direction, unit.variance[0] * hs**2)
+        rao = sk.solve_motions(db, lc, damping=damping, headings=headings, sea_state=sea, tolerance=1e-10,
+                               refine=False)
+        b_eq = B1 + np.sqrt(8 / np.pi) * rao.info["roll_velocity_std"][j, 0] * B2
+        fixed = sk.solve_motions(db, lc, damping=sk.damping("linear", absolute={"roll": b_eq}), headings=headings,
+                                 refine=False)
+        m = sk.response_moments(response.transfer(fixed), sea, ship_heading=psi, speed=0.0,
+                                orders=crit.required_orders)
+        return float(crit.utilisation({n: m.sel(order=n).values.ravel() for n in crit.required_orders})[0])
+
+    return brentq(lambda h: utilisation(h) - 1.0, 0.05, 60.0, xtol=1e-8, rtol=1e-9)
+
+
+def test_short_crested_limits_equal_brute_force_bisection():
+    """Source: brute force (brentq on utilisation(Hs) − 1; at every trial Hs the stochastic linearisation of
+    solve_motions in the spread sea, then a re-solve with the closed-form equivalent linear damping and the
+    statistics kernel, _brute_force_spread). cos-2s spreading (s = 5) round 10° directions: per criterion, period
+    and ship heading the self-consistent limits agree within 1e-6 relative (measured 2e-10; iteration tolerance
+    1e-6 on the log-residual), and they differ from
+    the long-crested limits (the spread sea reaches the roll-free headings)."""
+    db, lc, damping, responses, criteria = _case()
+    spreading = sk.spreading("cos2s", s=5)
+    psi = np.deg2rad([60.0, 90.0])
+    periods = (6.0, 13.0)
+    ds = sk.limiting_hs_consistent(criteria, responses, db, lc, damping=damping, periods=periods,
+                                   period_kind="tp", ship_headings=psi, spreading=spreading, tolerance=1e-6,
+                                   refine=False)
+    long = sk.limiting_hs_consistent(criteria, responses, db, lc, damping=damping, periods=periods,
+                                     period_kind="tp", ship_headings=psi, tolerance=1e-6, refine=False)
+    unit_seas = [unit_hs_sea_states([t], spectrum="issc", period_kind="tp", omega=db.omega, spreading=spreading)[0]
+                 for t in periods]
+    for p, unit in enumerate(unit_seas):
+        for j in range(psi.size):
+            for c, crit in enumerate(criteria):
+                expected = _brute_force_spread(db, lc, damping, responses, crit, unit, psi[j])
+                got = ds["criterion_limiting_hs"].values[p, j, 0, c]
+                assert got == pytest.approx(expected, rel=1e-6), (periods[p], np.rad2deg(psi[j]), crit.key)
+    assert not np.allclose(ds["criterion_limiting_hs"].values[..., :2], long["criterion_limiting_hs"].values[..., :2],
+                           rtol=1e-2)
+
+
+def test_restrained_limits_equal_brute_force_bisection():
+    """Source: brute force as test_consistent_limits_equal_brute_force_bisection, with the restraints passed to
+    solve_motions at every trial Hs: sway held, a roll spring and damper about a point 2 m above the reference
+    point (so they couple sway and roll before sway is held). Agreement within 1e-6 relative (measured 2e-8); the
+    restraints change the limits."""
+    db, lc, damping, responses, criteria = _case()
+    restraints = {"restrained": ("sway",), "external_stiffness": np.diag([0, 1e5, 0, 5e6, 0, 0]),
+                  "external_damping": np.diag([0, 0, 0, 3e5, 0, 0]), "external_point": (0.0, 0.0, 2.0)}
+    psi = np.deg2rad([90.0, 120.0])
+    ds = sk.limiting_hs_consistent(criteria, responses, db, lc, damping=damping, periods=PERIODS[:2],
+                                   period_kind="tp", ship_headings=psi, tolerance=1e-6, refine=False, **restraints)
+    free = sk.limiting_hs_consistent(criteria, responses, db, lc, damping=damping, periods=PERIODS[:2],
+                                     period_kind="tp", ship_headings=psi, tolerance=1e-6, refine=False)
+    for p, period in enumerate(PERIODS[:2]):
+        for j in range(psi.size):
+            for c, crit in enumerate(criteria):
+                expected = _brute_force(db, lc, damping, responses, crit, period, psi[j], **restraints)
+                got = ds["criterion_limiting_hs"].values[p, j, 0, c]
+                assert got == pytest.approx(expected, rel=1e-6), (period, np.rad2deg(psi[j]), crit.key)
+    assert not np.allclose(ds["criterion_limiting_hs"].values, free["criterion_limiting_hs"].values, rtol=1e-2)
+
+
 def test_linear_damping_reproduces_the_linear_shortcut():
     """Source: limiting_hs on unit-Hs moments of fixed RAOs (exact for linear damping). Without
     amplitude-dependent damping the self-consistent limits equal the shortcut's to 1e-9 relative."""
@@ -103,6 +179,8 @@ def test_linear_damping_reproduces_the_linear_shortcut():
     ({"responses": []}, "responses must be Response"),
     ({"criteria": [Rms(response="pitch", allowable=0.1)]}, "names response 'pitch'"),
     ({"ship_headings": [0.0, 2 * np.pi]}, "ship_headings repeat"),
+    ({"headings": [0.0, np.pi]}, "headings= is for short-crested seas"),
+    ({"restrained": ("heel",)}, "heel"),
 ])
 def test_bad_input_is_a_clear_error(change, match):
     """Bad input names the argument and the value (no raw traceback)."""
@@ -110,4 +188,5 @@ def test_bad_input_is_a_clear_error(change, match):
     kwargs = {"criteria": criteria, "responses": responses, "ship_headings": [np.pi / 2], **change}
     with pytest.raises(sk.InputError, match=match):
         sk.limiting_hs_consistent(kwargs["criteria"], kwargs["responses"], db, lc, damping=damping,
-                                  periods=PERIODS, ship_headings=kwargs["ship_headings"])
+                                  periods=PERIODS, ship_headings=kwargs["ship_headings"],
+                                  **{k: v for k, v in change.items() if k in ("headings", "restrained")})
