@@ -10,9 +10,9 @@ criterion c, period T, ship heading ψ and speed U, the limit H solves
 roll-velocity standard deviation σ instead of H: given σ the damping is known, the RAO follows by the
 low-rank update of one factorised solve, and so do both the wave height H(σ) = σ / s(σ) that produces σ
 (s: σ_φ̇ per unit Hs with that damping — the stochastic linearisation's fixed point, explicit) and the
-criterion's linear limit h_c(σ). The root of log h_c(σ) = log H(σ) is bracketed by Newton steps from
-the limit without amplitude-dependent damping and found by the shared vectorised Illinois iteration
-(:mod:`seakeep_core.motions._roots`) on all cells at once, each evaluation element-wise. Responses enter
+criterion's linear limit h_c(σ). The root of log h_c(σ) = log H(σ) is found by safeguarded secant steps
+from the limit without amplitude-dependent damping (:mod:`seakeep_core.motions._roots`, which also holds the
+linearisation's Illinois iteration) on all cells at once, each evaluation element-wise. Responses enter
 through their transfer, affine in the motions, identified once by probing each response with unit motions.
 
 Long-crested seas (as SKP's tables, the default): each ship heading sees one relative wave heading,
@@ -30,7 +30,7 @@ import numpy as np
 import xarray as xr
 
 from .._suggest import did_you_mean
-from ..errors import ConvergenceError, InputError
+from ..errors import InputError
 from ._limiting import SKP_PERIODS, STEEPNESS, _check_units, as_criteria, steepness_limit
 
 _ROLL = 3
@@ -137,10 +137,13 @@ def _solve_heights(cells: _Cells, shape, *, tolerance: float, max_iterations: in
     """The consistent H per cell: the root in x = log σ of f(x) = log h_c(σ) − log H(σ), H(σ) = σ / s(σ).
 
     Given σ the damping is known, so H(σ) is explicit (no inner iteration) and each evaluation is one
-    element-wise update. f decreases from +∞ (σ → 0: H → 0) with slope ≈ −1 where the damping varies little;
-    the bracket is found by Newton steps of that slope from the limit without varying damping, then Illinois.
+    element-wise update. f decreases from +∞ (σ → 0: H → 0) with slope −1 where the damping does not vary, and
+    exactly −1 for a criterion on roll itself (h_c s is then constant). So the root is approached by secant
+    steps kept in the bracket found so far (:func:`~seakeep_core.motions._roots.secant_root`) from the limit
+    without amplitude-dependent damping, the first of slope −1 (x ← x + f(x): the fixed point
+    σ ← h_c(σ) s(σ), the cell's roll at its current limit).
     """
-    from ..motions._roots import illinois
+    from ..motions._roots import secant_root
 
     x_e = np.full(shape, np.log(_EPS))
     h_e, rate_e = cells.evaluate(np.exp(x_e))
@@ -153,23 +156,13 @@ def _solve_heights(cells: _Cells, shape, *, tolerance: float, max_iterations: in
         with np.errstate(divide="ignore"):
             return np.where(fixed, 0.0, np.log(h) - x + np.log(np.where(rate > 0, rate, 1.0)))
 
-    a, f_a = x_e, np.where(fixed, 1.0, np.log(np.where(fixed, 1.0, h_e)) - x_e + np.log(np.where(fixed, 1.0, rate_e)))
-    b = np.where(fixed, x_e, np.log(np.where(fixed, 1.0, h_e * rate_e)))  # σ at h_e without varying damping
-    f_b = f(b)
-    for _ in range(60):  # until f(b) ≤ 0: Newton steps of slope −1, overshooting a little
-        up = ~fixed & (f_b > 0)
-        if not up.any():
-            break
-        a, f_a = np.where(up, b, a), np.where(up, f_b, f_a)
-        b = np.where(up, b + 1.25 * f_b + 0.05, b)
-        f_b = f(b)
-    else:
-        raise ConvergenceError("self-consistent limiting wave heights: no bracket for the roll-velocity std")
-    _, _, done = illinois(f, a, f_a, b, f_b, fixed | (f_b == 0), max_iterations=max_iterations,
-                          converged=lambda x, fx: np.abs(fx) <= tolerance, progress=progress)
-    if not np.all(done):
-        raise ConvergenceError(f"self-consistent limiting wave heights did not converge in {max_iterations} "
-                               f"iterations (relative tolerance {tolerance})")
+    ones = np.where(fixed, 1.0, 0.0)
+    f_e = np.log(h_e + ones) - x_e + np.log(rate_e + ones)
+    x0 = np.where(fixed, x_e, np.log(np.where(fixed, 1.0, h_e * rate_e)))  # σ at h_e without varying damping
+    secant_root(f, x_e, np.where(fixed, 1.0, f_e), x0, fixed, converged=lambda x, fx: np.abs(fx) <= tolerance,
+                max_iterations=max_iterations, max_step=3.0, progress=progress,
+                error=f"self-consistent limiting wave heights did not converge in {max_iterations} iterations "
+                      f"(relative tolerance {tolerance})")
     return np.where(fixed, h_e, cells.limit)  # the last evaluation was at the roots
 
 

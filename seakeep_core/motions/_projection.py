@@ -61,10 +61,21 @@ class SeaProjection:
         b, j, d = np.indices((n_b, n_j, n_d))
         np.add.at(weights, (b, j, d, k_lo), 1.0 - k_t)
         np.add.at(weights, (b, j, d, k_hi), k_t)
-        projected = np.einsum("bjdk,bad->bjak", weights, v)  # V[b, j, ω_a, k] = Σ_θ W v
         we = np.abs(encounter_frequency(w_sea[active][:, None, None], heading[None, :, None],
                                         np.asarray(speed, float)[None, None, :], water_depth, g))
         we_n = np.stack([_power_of(we, n) for n in orders], axis=-1)  # (ω_a, k, U, n)
+        # long-crested with each ship heading on its own column (β_j = θ̄ − ψ_j): only k = j carries weight
+        off = ~np.eye(heading.size, dtype=bool)
+        self.diagonal = n_j == heading.size and not np.any(weights.any(axis=(0, 2))[off])
+        if self.diagonal:
+            k = np.arange(n_j)
+            projected = np.einsum("bjd,bad->bja", weights[:, k, :, k].transpose(1, 0, 2), v)  # V[b, j, ω_a]
+            x = np.einsum("bja,ajun->bjuna", projected, we_n).reshape(-1, t.size)
+            shape = (n_b, n_j, we.shape[2], len(orders))
+        else:
+            projected = np.einsum("bjdk,bad->bjak", weights, v)  # V[b, j, ω_a, k] = Σ_θ W v
+            x = np.einsum("bjak,akun->bjkuna", projected, we_n).reshape(-1, t.size)
+            shape = (n_b, n_j, heading.size, we.shape[2], len(orders))
         # |(1−t)H_lo + t H_hi|² = (1−t)²|H_lo|² + t²|H_hi|² + 2t(1−t) Re(H_lo H̄_hi): gather the sea's
         # frequencies onto the transfer's nodes (|H|² terms) and node pairs (cross terms) once
         n_w, n_a = omega.size, t.size
@@ -74,24 +85,15 @@ class SeaProjection:
         pair = t > 0
         to_cross = sp.csr_matrix((2.0 * t[pair] * (1.0 - t[pair]), (rows[pair], lo[pair])),
                                  shape=(n_a, max(n_w - 1, 1)))
-        x = np.einsum("bjak,akun->bjkuna", projected, we_n).reshape(-1, n_a)
-        shape = (n_b, n_j, heading.size, we.shape[2], len(orders))
-        self.power_weights = self._gathered(x, to_power, shape)
+        self.power_weights = self._gathered(x, to_power, shape)  # (b, [j,] ω, k, U, n): diagonal without j
         self.cross_weights = self._gathered(x, to_cross, shape)
-        # long-crested with each ship heading on its own column (β_j = θ̄ − ψ_j): keep only k = j
-        off = ~np.eye(heading.size, dtype=bool)
-        self.diagonal = n_j == heading.size and not any(np.any(np.moveaxis(w, 2, -1)[:, off])
-                                                        for w in (self.power_weights, self.cross_weights))
-        if self.diagonal:
-            j = np.arange(n_j)
-            self.power_weights = np.ascontiguousarray(self.power_weights[:, j, :, j].transpose(1, 2, 0, 3, 4))
-            self.cross_weights = np.ascontiguousarray(self.cross_weights[:, j, :, j].transpose(1, 2, 0, 3, 4))
 
     @staticmethod
     def _gathered(x, matrix, shape) -> np.ndarray:
-        """(x @ matrix) as (b, j, ω, k, U, n) for x (b·j·k·U·n, ω_a) and a sparse (ω_a, ω) gather."""
+        """(x @ matrix) as (b, j, ω, k, U, n) for x (b·j·k·U·n, ω_a) and a sparse (ω_a, ω) gather; with
+        ``shape`` (b, k, U, n) (diagonal) as (b, ω, k, U, n)."""
         out = np.asarray((matrix.T @ x.T).T).reshape(*shape, matrix.shape[1])
-        return np.ascontiguousarray(np.moveaxis(out, -1, 2))
+        return np.ascontiguousarray(np.moveaxis(out, -1, 2 if len(shape) == 5 else 1))
 
     def moments(self, transfer: np.ndarray) -> np.ndarray:
         """Moments m_n [SI²·(rad/s)^n] of ``transfer[..., b, j, ω, k, U]`` in sea state b at ship heading j.
