@@ -1,7 +1,7 @@
 """Benchmark: motion RAOs for 100 ω × 36 headings × 6 speeds, and the shipped example's motions step.
 
-1. The whole `solve_motions` call on a synthetic database and its ratio to the batched
-   `numpy.linalg.solve` of the same (22 200 × 6 × 6) systems. Goal: whole call < 0.2 s on 2 cores.
+1. The whole `solve_motions` call on a synthetic database's own grid (``refine=False``) and its ratio to the
+   batched `numpy.linalg.solve` of the same (21 600 × 6 × 6) systems. Goal: whole call < 0.2 s on 2 cores.
 2. The shipped monohull's motions step (Ikeda roll damping stochastically linearised in the
    short-crested design sea, 60 ω × 48 headings × 3 speeds) and its ratio to one linear solve of the
    same grid (the damping without its amplitude-dependent model), on the grid refined around the
@@ -48,12 +48,13 @@ def main():
     speeds = np.linspace(0.0, 7.5, 6)
     headings = np.deg2rad(np.arange(0, 360, 10.0))  # 36: 360° is 0° (a repeat is refused)
     damping = sk.damping("linear", fraction={"roll": 0.05})
-    rao = sk.solve_motions(db, lc, damping=damping, speeds=speeds, headings=headings, checks=None)  # synthetic
+    # refine=False: part 1 times the solver on the database grid; the refinement is timed in part 2
+    rao = sk.solve_motions(db, lc, damping=damping, speeds=speeds, headings=headings, checks=None, refine=False)
     n = rao.data.shape[0] * rao.data.shape[1] * rao.data.shape[2]
     z = np.random.default_rng(0).normal(size=(n, 6, 6)) + 1j * np.eye(6) * 10
     rhs = np.ones((n, 6, 1), complex)
     t_solve = _best(lambda: np.linalg.solve(z, rhs))
-    t_call = _best(lambda: sk.solve_motions(db, lc, damping=damping, speeds=speeds, headings=headings))
+    t_call = _best(lambda: sk.solve_motions(db, lc, damping=damping, speeds=speeds, headings=headings, refine=False))
     print(f"systems: {n} (omega {rao.data.shape[0]} x headings {rao.data.shape[1]} x speeds {rao.data.shape[2]})")
     print(f"batched numpy.linalg.solve alone: {1e3 * t_solve:8.1f} ms")
     print(f"solve_motions (whole call):       {1e3 * t_call:8.1f} ms   ratio {t_call / t_solve:5.1f}x"

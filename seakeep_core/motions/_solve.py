@@ -227,9 +227,10 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
     refine : bool
         With the database's grid (``omegas=None``), add frequencies around every resonance (|ωe| = ωn
         of heave, roll and pitch, at every heading and speed) whose half-power bandwidth the grid resolves
-        with fewer than 4 steps (see :mod:`._resonance`); the result is on the refined grid. Off by default
-        so that RAOs stay on the database's grid (``seakeep run`` turns it on). Either way a
-        :class:`SeakeepWarning` says when a peak spans fewer than 4 steps of the grid solved on.
+        with fewer than 4 steps (see :mod:`._resonance`); the result is on the refined grid. On by default
+        (the shipped monohull: 95 → 169 frequencies, about 1.5–1.8 × the time of the database grid);
+        ``refine=False`` keeps the database's grid. Either way a :class:`SeakeepWarning` says when a peak
+        spans fewer than 4 steps of the grid solved on.
 
     Returns
     -------
