@@ -69,6 +69,12 @@ def excitation_on_grid(db, omega: np.ndarray, heading: np.ndarray, speed: np.nda
     grid = db
     if need_expand and ds["heading"].values.max() <= np.pi + 1e-9:
         grid = db.expand_headings()
+    have = grid.dataset["heading"].values
+    off = np.abs(np.mod(heading - have[0] + np.pi, 2 * np.pi) - np.pi) > 1e-9
+    if have.size == 1 and np.any(off):  # 0° or 180° alone: its own mirror, nothing to interpolate from
+        raise HydroDBError(f"the hydro database has the single wave heading {np.rad2deg(have[0]):.4g}°; it cannot "
+                           f"give the excitation at {np.rad2deg(heading[off][0]):.4g}° (solve at "
+                           f"{np.rad2deg(have[0]):.4g}° or compute more headings)")
     excitation_only = type(db)(grid.dataset[["excitation"]])  # interpolate only what is needed here
     try:
         grid = excitation_only.interp(omega=omega, heading=heading, speed=speed)

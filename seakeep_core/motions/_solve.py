@@ -332,7 +332,7 @@ def _refined(db, loading, omega, heading, speeds, speed_method, restraints, fixe
     """The grid refined around resonances, from the damping known before the solve (zero-speed probe)."""
     from ._resonance import refined_grid
 
-    probe = MotionSystem(db, loading, omega, np.array([np.pi / 2]), np.array([0.0]), speed_method, restraints)
+    probe = MotionSystem(db, loading, omega, heading[:1], np.array([0.0]), speed_method, restraints)  # A, B, C
     periods = natural_periods(loading, probe.db_speed, stiffness=probe.stiffness, held=restraints.held)
     natural = {k: 2 * np.pi / v for k, v in periods.items() if np.isfinite(v)}
     if not natural:

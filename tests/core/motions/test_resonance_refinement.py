@@ -101,3 +101,16 @@ def test_refinement_is_the_default_and_explicit_grids_are_kept():
     explicit = sk.solve_motions(_db(COARSE), lc, omegas=grid, refine=True)
     np.testing.assert_array_equal(explicit.omega, grid)
     assert isinstance(explicit.data, xr.DataArray)
+
+
+@pytest.mark.parametrize("refine", [True, False])
+def test_heading_outside_a_single_heading_database_is_a_clear_error(refine):
+    """A database holding 0° alone (its own mirror) cannot give the excitation at 90°: HydroDBError naming both
+    headings, not a raw KeyError (the refinement's probe solves at the first requested heading, so a solve at the
+    database's own heading works either way)."""
+    db = _db(COARSE)
+    one = sk.HydroDB(db.dataset.isel(heading=[0]))
+    rao = sk.solve_motions(one, _loading(), headings=[0.0], refine=refine)
+    assert np.all(np.isfinite(rao.data.values))
+    with pytest.raises(sk.HydroDBError, match=r"single wave heading 0°.*excitation at 90°"):
+        sk.solve_motions(one, _loading(), headings=[np.pi / 2], refine=refine)
