@@ -202,9 +202,9 @@ def limiting_hs_consistent(criteria, responses, hydrodb, loading, *, damping, pe
     steepness, steepness_tp_ratio, g
         Wave-steepness limit as in :func:`limiting_hs`.
     tolerance : float
-        Relative tolerance on H − h(H).
+        Tolerance on |log h_c(σ) − log H(σ)| (about the relative mismatch of H and h(H)).
     max_iterations : int
-        Iterations of the outer (wave height) iteration.
+        Evaluations of the root finder at most (each one element-wise update of all cells).
     spreading : Spreading, optional
         Directional spreading of the seas (``seakeep_core.spreading("cos2s", s=10)``); ``None``: long-crested.
     direction : array_like, optional
@@ -220,7 +220,7 @@ def limiting_hs_consistent(criteria, responses, hydrodb, loading, *, damping, pe
         Warn when the RAOs' frequency grid holds less than 1 − this fraction of a spectrum's variance (as
         :func:`unit_hs_moments`).
     progress : callable, optional
-        ``progress(done, total)`` after each outer iteration.
+        ``progress(done, total)`` before each evaluation of the root finder.
 
     Returns
     -------
