@@ -161,6 +161,42 @@ def imo_zones(guidance: ImoGuidance, sea_state, psi, speeds, *, dims=("ship_head
     return xr.Dataset(**zone_arrays(guidance, sea_state, psi, speeds, dims=dims))
 
 
+def _system_zones(guidance: ImoGuidance, hs, tw, theta, psi, v) -> tuple[dict, np.ndarray]:
+    """Zones (bool per :data:`ZONES`) and encounter period [s] of one wave system; all arguments broadcast.
+
+    ``hs`` [m], ``tw`` wave period [s], ``theta`` propagation direction and ``psi`` ship heading [rad, CCW from
+    East], ``v`` speed [m/s].
+    """
+    L, g = guidance.ship_length, guidance.g
+    hs, tw = np.asarray(hs, dtype=float), np.asarray(tw, dtype=float)
+    alpha = np.mod(np.pi - (np.asarray(theta) - np.asarray(psi)), 2 * np.pi)  # encounter angle: 0 head seas
+    te = encounter_period(tw, alpha, v, g)
+    lo, hi = guidance.surf_riding_sector
+    zones = {"imo_surf_riding": (alpha > lo) & (alpha < hi) & (np.asarray(v) > guidance.surf_speed)}
+    long_high = (g * tw**2 / (2 * np.pi) > guidance.high_wave_length_ratio * L) & (hs > guidance.high_wave_height_ratio
+                                                                                   * L)
+    lo, hi = guidance.high_wave_period_ratio
+    zones["imo_high_wave_attack"] = long_high & (te / tw >= lo) & (te / tw <= hi)
+    sync = np.zeros(np.shape(te), dtype=bool)
+    para = np.zeros(np.shape(te), dtype=bool)
+    if guidance.roll_period is not None:
+        ratio = te / guidance.roll_period
+        lo, hi = guidance.synchronous_band
+        sync = (ratio >= lo) & (ratio <= hi)
+        for lo, hi in guidance.parametric_bands:
+            para = para | ((ratio >= lo) & (ratio <= hi))
+    zones["imo_synchronous_roll"], zones["imo_parametric_roll"] = sync, para
+    return zones, te
+
+
+def zone_masks(guidance: ImoGuidance, hs, tw, theta, psi, v) -> np.ndarray:
+    """True where any zone of one wave system covers the cell; arguments broadcast (see :func:`_system_zones`)."""
+    if not isinstance(guidance, ImoGuidance):
+        raise InputError(f"imo must be an ImoGuidance, got {type(guidance).__name__}")
+    zones, _ = _system_zones(guidance, hs, tw, theta, psi, v)
+    return np.logical_or.reduce([np.asarray(z) for z in zones.values()])
+
+
 def zone_arrays(guidance: ImoGuidance, sea_state, psi, speeds, *, dims=("ship_heading", "speed")) -> dict:
     """What :func:`imo_zones` returns, as ``{"data_vars", "coords", "attrs"}`` for one Dataset constructor."""
     if not isinstance(guidance, ImoGuidance):
@@ -169,24 +205,14 @@ def zone_arrays(guidance: ImoGuidance, sea_state, psi, speeds, *, dims=("ship_he
     v = np.asarray(speeds, dtype=float)[None, :]
     shape = (psi.shape[0], v.shape[1])
     systems = wave_systems(sea_state, guidance.wave_period)
-    L, g = guidance.ship_length, guidance.g
     zones = {z: np.zeros(shape, dtype=bool) for z in ZONES}
     periods = []
     for hs, tw, theta in systems:
-        alpha = np.mod(np.pi - (theta - psi), 2 * np.pi)  # encounter angle: 0 head seas, π following
-        te = np.broadcast_to(encounter_period(tw, alpha, v, g), shape)
-        periods.append(te)
-        lo, hi = guidance.surf_riding_sector
-        zones["imo_surf_riding"] |= (alpha > lo) & (alpha < hi) & (v > guidance.surf_speed)
-        if g * tw**2 / (2 * np.pi) > guidance.high_wave_length_ratio * L and hs > guidance.high_wave_height_ratio * L:
-            lo, hi = guidance.high_wave_period_ratio
-            zones["imo_high_wave_attack"] |= (te / tw >= lo) & (te / tw <= hi)
-        if guidance.roll_period is not None:
-            ratio = te / guidance.roll_period
-            lo, hi = guidance.synchronous_band
-            zones["imo_synchronous_roll"] |= (ratio >= lo) & (ratio <= hi)
-            for lo, hi in guidance.parametric_bands:
-                zones["imo_parametric_roll"] |= (ratio >= lo) & (ratio <= hi)
+        found, te = _system_zones(guidance, hs, tw, theta, psi, v)
+        periods.append(np.broadcast_to(te, shape))
+        for z in ZONES:
+            zones[z] |= np.broadcast_to(found[z], shape)
+    L = guidance.ship_length
     names = {"imo_surf_riding": "surf-riding / broaching-to zone (MSC.1/Circ.1228 4.2.1)",
              "imo_high_wave_attack": "successive high-wave attack zone (MSC.1/Circ.1228 4.2.2)",
              "imo_synchronous_roll": "synchronous rolling zone (MSC.1/Circ.1228 4.2.3.1)",

@@ -1,0 +1,77 @@
+"""Independent re-check of a route's legs with the direct path (issue 13 §5).
+
+Every leg is re-evaluated WITHOUT the unit-Hs tables: the sea state at the leg's midpoint and departure time is
+read with :func:`~seakeep_core.metocean.along_track` (nearest cell, linear in time), built with
+``SeaState.from_components`` from the same parametric partitions and spreading, handed to
+``response_moments`` at the leg's ship heading and each speed, and every criterion evaluated on those moments.
+A leg passes when its utilisation at the chosen speed is ≤ the limit within ``tolerance`` (the tables'
+interpolation error, docs/routing.md) and the next faster speed of the set is infeasible (utilisation above the
+limit within the tolerance, or closed by an IMO zone) unless the chosen speed is already the fastest.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+
+from ..errors import SeakeepWarning
+
+#: relative tolerance [-] on the utilisation for the table interpolation (measured ≤ 0.6 %, docs/routing.md)
+RECHECK_TOLERANCE = 0.01
+
+
+def direct_utilisation(model, lat, lon, times, psi, speeds) -> np.ndarray:
+    """Utilisation (leg, speed) [-], largest over criteria, by the direct kernel path.
+
+    ``model`` is the :class:`~seakeep_core.routing.EdgeModel` whose forecast, transfers, criteria and sea models
+    are used (not its tables); ``lat``, ``lon`` [deg], ``times`` (datetime64), ``psi`` ship heading [rad, CCW from
+    East] per leg; ``speeds`` [m/s] among the transfers'.
+    """
+    from ..statistics import response_moments
+    from ..waves import SeaState
+
+    lat, lon = np.atleast_1d(np.asarray(lat, dtype=float)), np.atleast_1d(np.asarray(lon, dtype=float))
+    names = [v for p in model.parts for v in p[1:]]
+    sea = model.along_track(lat, lon, np.asarray(times, dtype="datetime64[s]"), names)
+    omega = model.transfers[0]["omega"].values
+    out = np.empty((lat.size, len(speeds)))
+    for k in range(lat.size):
+        components = []
+        for part, hs, period, direction in model.parts:
+            sea_model = model.models[part]
+            spectrum = sea_model.factory()(hs=float(sea[hs][k]), tp=float(sea[period][k]) / model.ratio(part))
+            components.append((spectrum, float(sea[direction][k]), sea_model.spreading))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", SeakeepWarning)
+            state = SeaState.from_components(components, omega=omega)
+            m = response_moments(model.transfers, state, ship_heading=float(np.mod(psi[k], 2 * np.pi)),
+                                 speed=np.asarray(speeds, dtype=float), energy_tolerance=1.0)
+        m = m.squeeze([d for d in ("sea_state", "ship_heading") if d in m.dims and m.sizes[d] == 1])
+        u = np.zeros(len(speeds))
+        for crit in model.criteria:
+            mom = {int(o): np.atleast_1d(m.sel(response=crit.response, order=o).values) for o in m["order"].values}
+            u = np.maximum(u, np.asarray(crit.utilisation(mom), dtype=float).reshape(-1))
+        out[k] = u
+    return out
+
+
+def recheck_legs(model, lat, lon, times, psi, choice, *, tolerance: float = RECHECK_TOLERANCE) -> dict:
+    """Re-check legs (module docstring): direct utilisation at the chosen and the next faster speed.
+
+    ``choice`` is the index of each leg's speed in ``model.speeds`` (0 = fastest). Returns
+    ``recheck_utilisation`` (leg) [-], ``recheck_faster_utilisation`` (leg) [-] (NaN at the fastest speed) and
+    ``recheck_ok`` (leg) bool.
+    """
+    choice = np.asarray(choice, dtype=int)
+    u = direct_utilisation(model, lat, lon, times, psi, model.speeds)
+    legs = np.arange(choice.size)
+    chosen = u[legs, choice]
+    faster = np.where(choice > 0, u[legs, np.maximum(choice - 1, 0)], np.nan)
+    imo_closed = np.zeros(choice.size, dtype=bool)
+    if model.imo is not None:
+        imo_closed = model.imo_closed(lat, lon, times, psi)[legs, np.maximum(choice - 1, 0)]
+    limit = model.limit
+    ok_here = chosen <= limit * (1 + tolerance)
+    ok_faster = (choice == 0) | (faster > limit * (1 - tolerance)) | imo_closed
+    return {"recheck_utilisation": chosen, "recheck_faster_utilisation": faster, "recheck_ok": ok_here & ok_faster}
