@@ -1,0 +1,158 @@
+"""Figures of an optimised route: the route over the forecast Hs (small multiples) and utilisation along it."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _hours(times, origin) -> np.ndarray:
+    return (np.asarray(times, dtype="datetime64[s]") - np.datetime64(origin, "s")).astype(float) / 3600.0
+
+
+def land_grid(land, lat_range, lon_range, step: float = 0.04):
+    """(lon, lat, mask) of ``land.is_land`` on a regular grid [deg] for drawing; None without a mask."""
+    if land is None or land is False:
+        return None
+    lat = np.arange(lat_range[0], lat_range[1] + step / 2, step)
+    lon = np.arange(lon_range[0], lon_range[1] + step / 2, step)
+    glat, glon = np.meshgrid(lat, lon, indexing="ij")
+    return lon, lat, np.asarray(land.is_land(glat.ravel(), glon.ravel()), dtype=bool).reshape(glat.shape)
+
+
+def draw_land(ax, grid) -> None:
+    """Fill the land of :func:`land_grid` in grey with a dark coastline."""
+    if grid is None:
+        return
+    lon, lat, mask = grid
+    if not mask.any():
+        return
+    ax.contourf(lon, lat, mask.astype(float), levels=[0.5, 1.5], colors=["0.72"], zorder=3)
+    ax.contour(lon, lat, mask.astype(float), levels=[0.5], colors=["0.25"], linewidths=0.6, zorder=3)
+
+
+def _track(result):
+    lat = np.concatenate([result["lat_start"].values, result["lat_end"].values[-1:]])
+    lon = np.concatenate([result["lon_start"].values, result["lon_end"].values[-1:]])
+    t = np.concatenate([result["depart"].values, result["arrive"].values[-1:]]).astype("datetime64[s]")
+    return lat, lon, t
+
+
+def _position_at(result, when):
+    """The ship's (lat, lon) at ``when`` along the route (linear along each leg, at rest while waiting)."""
+    lat, lon, _ = _track(result)
+    dep = result["depart"].values.astype("datetime64[s]")
+    arr = result["arrive"].values.astype("datetime64[s]")
+    when = np.datetime64(when, "s")
+    if when <= dep[0]:
+        return lat[0], lon[0]
+    if when >= arr[-1]:
+        return lat[-1], lon[-1]
+    k = int(np.searchsorted(arr, when, side="left"))
+    f = float(np.clip((when - dep[k]) / max(arr[k] - dep[k], np.timedelta64(1, "s")), 0.0, 1.0))
+    return lat[k] + f * (lat[k + 1] - lat[k]), lon[k] + f * (lon[k + 1] - lon[k])
+
+
+def plot_route_map(result, forecast, path, *, land=None, panels: int = 4, tick_hours: float = 6.0) -> Path:
+    """Small multiples: the route (red) and the great circle (dashed) over the forecast's total Hs at
+    ``panels`` times from departure to arrival, the ship's position at each, land filled from ``land``
+    (a LandMask), time ticks every ``tick_hours`` [h] along the route. PNG; axes latitude/longitude [deg]."""
+    plt = _pyplot()
+    lat, lon, t = _track(result)
+    gc_lat, gc_lon = result["gc_lat"].values, result["gc_lon"].values
+    pad = 1.0
+    la0, la1 = min(lat.min(), gc_lat.min()) - pad, max(lat.max(), gc_lat.max()) + pad
+    lo0, lo1 = min(lon.min(), gc_lon.min()) - pad, max(lon.max(), gc_lon.max()) + pad
+    box = forecast.sel(lat=slice(la0, la1), lon=slice(lo0, lo1))
+    grid = land_grid(land, (la0, la1), (lo0, lo1))
+    times = t[0] + (t[-1] - t[0]) * np.linspace(0.0, 1.0, panels)
+    hs_all = box["hs"].interp(time=times.astype("datetime64[ns]")).values
+    vmax = float(np.nanmax(hs_all))
+    cols = min(panels, 2)
+    rows = int(np.ceil(panels / cols))
+    aspect = 1.0 / np.cos(np.deg2rad(0.5 * (la0 + la1)))
+    fig, axes = plt.subplots(rows, cols, figsize=(5.2 * cols, 4.4 * rows), layout="constrained", squeeze=False,
+                             sharex=True, sharey=True)
+    hours = _hours(t, t[0])
+    ticks = np.arange(tick_hours, hours[-1], tick_hours)
+    tick_lat, tick_lon = np.interp(ticks, hours, lat), np.interp(ticks, hours, lon)
+    mesh = None
+    for k, ax in enumerate(axes.ravel()):
+        if k >= panels:
+            ax.set_visible(False)
+            continue
+        mesh = ax.pcolormesh(box["lon"].values, box["lat"].values, hs_all[k], shading="nearest", cmap="viridis",
+                             vmin=0.0, vmax=vmax)
+        draw_land(ax, grid)
+        ax.plot(gc_lon, gc_lat, "--", color="white", lw=1.4, label="great circle", zorder=4)
+        ax.plot(lon, lat, "-", color="tab:red", lw=2.0, label="optimised route", zorder=5)
+        ax.plot(tick_lon, tick_lat, "|", color="tab:red", ms=7, mew=1.5, zorder=5)
+        ship = _position_at(result, times[k])
+        ax.plot(ship[1], ship[0], "o", color="white", mec="k", ms=8, zorder=6, label="ship")
+        ax.plot(lon[[0, -1]], lat[[0, -1]], "s", color="tab:red", mec="k", ms=6, zorder=6)
+        ax.set_title(f"{np.datetime_as_string(times[k], unit='m')} UTC (+{_hours([times[k]], t[0])[0]:.0f} h)",
+                     fontsize=9)
+        ax.set_xlim(lo0, lo1)
+        ax.set_ylim(la0, la1)
+        ax.set_aspect(aspect)
+        if k % cols == 0:
+            ax.set_ylabel("latitude [deg]")
+        if k // cols == rows - 1:
+            ax.set_xlabel("longitude [deg]")
+    axes.ravel()[0].legend(fontsize=7, loc="lower left", framealpha=0.8)
+    fig.colorbar(mesh, ax=axes, label="total significant wave height Hs [m]", shrink=0.7)
+    fig.suptitle(f"optimised route {result.attrs['duration_h']:.1f} h vs great circle "
+                 f"{result.attrs['gc_duration_h']:.1f} h at service speed (ticks every {tick_hours:g} h)",
+                 fontsize=10)
+    fig.savefig(path, dpi=110, metadata={"Software": None})
+    plt.close(fig)
+    return Path(path)
+
+
+def plot_utilisation_along_route(result, path) -> Path:
+    """Utilisation per leg against time from departure, route vs great circle, with the speed sailed. PNG."""
+    plt = _pyplot()
+    origin = result["depart"].values[0]
+    dep = _hours(result["depart"].values, origin)
+    arr = _hours(result["arrive"].values, origin)
+    fig, (ax, sx) = plt.subplots(2, 1, figsize=(9, 5.6), sharex=True, layout="constrained",
+                                 gridspec_kw={"height_ratios": [2, 1]})
+    limit = float(result.attrs["utilisation_limit"])
+    x = np.column_stack([dep, arr]).ravel()
+    ax.plot(x, np.repeat(result["utilisation"].values, 2), color="tab:red", lw=1.6, label="optimised route (tables)")
+    if "recheck_utilisation" in result:
+        ax.plot(0.5 * (dep + arr), result["recheck_utilisation"].values, ".", color="k", ms=3,
+                label="re-check (direct kernel)")
+    gc_t = _hours(result["gc_depart"].values, origin)
+    gc_u = result["gc_utilisation"].values
+    ax.step(gc_t, gc_u, where="post", color="tab:blue", lw=1.2, ls="--",
+            label=f"great circle at service speed ({int(result.attrs['gc_legs_violated'])} legs violated)")
+    ax.axhline(limit, color="k", lw=0.8)
+    ax.text(0.0, limit, f" limit {limit:g}", va="bottom", fontsize=8)
+    ax.set_ylabel("max utilisation over criteria [-]")
+    ax.set_title("utilisation along the route (statistic / allowable, largest over criteria)", fontsize=10)
+    ax.legend(fontsize=8, loc="upper right")
+    ax.grid(alpha=0.3)
+    sx.plot(x, np.repeat(result["speed_kn"].values, 2), color="tab:red", lw=1.6, label="speed through the water")
+    sx.set_ylabel("speed [kn]")
+    sx.set_xlabel("time from departure [h]")
+    wait = result["wait_h"].values > 0
+    if np.any(wait):
+        for a, w in zip(dep[wait], result["wait_h"].values[wait], strict=True):
+            sx.axvspan(a - w, a, color="0.8", lw=0)
+        sx.plot([], [], color="0.8", lw=6, label="waiting")
+    sx.legend(fontsize=8, loc="lower right")
+    sx.grid(alpha=0.3)
+    fig.savefig(path, dpi=110, metadata={"Software": None})
+    plt.close(fig)
+    return Path(path)
