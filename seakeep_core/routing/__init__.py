@@ -18,8 +18,8 @@ from ._corridor import corridor_graph
 from ._edges import EdgeDetail, EdgeModel, Segments
 from ._graph import STENCILS, Graph, planar_graph, stencil_offsets
 from ._land import LandMask
+from ._optimise import optimise, speed_set
 from ._search import NoRouteError, SearchResult, earliest_arrival
-from ._optimise import optimise, speed_set  # noqa: E402,I001  (needs the engine above)
 from ._storm import storm_forecast
 
 __all__ = ["STENCILS", "EdgeDetail", "EdgeModel", "Graph", "LandMask", "NoRouteError", "SearchResult", "Segments",

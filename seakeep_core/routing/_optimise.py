@@ -207,7 +207,7 @@ def _great_circle(model, offset: int, gc: Segments, departure) -> dict:
     ids = offset + np.arange(gc.size)
     t = np.concatenate([[0.0], np.cumsum(gc.length / model.speeds[0])])
     d = model.detail(ids, t[:-1])
-    sea, inside = model.sea(ids, t[:-1])
+    _, inside = model.sea(ids, t[:-1])
     u = np.where(inside, d.utilisation[:, 0], np.nan)
     keys = np.asarray([c.key for c in model.criteria], dtype=str)
     violated = ~(u <= model.limit) | d.imo[:, 0]

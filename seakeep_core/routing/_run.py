@@ -74,8 +74,9 @@ def write_route_csv(result, path) -> Path:
     if recheck:
         header += ["recheck_utilisation", "recheck_faster_utilisation", "recheck_ok"]
     rows = []
+    columns = {name: result[name].values for name in result.data_vars if "leg" in result[name].dims}
     for k in range(result.sizes["leg"]):
-        v = lambda name: result[name].values[k]  # noqa: E731
+        v = lambda name, k=k: columns[name][k]  # noqa: E731
         row = [k, np.datetime_as_string(v("depart"), unit="m"), np.datetime_as_string(v("arrive"), unit="m"),
                float(v("wait_h")), float(v("lat_start")), float(v("lon_start")), float(v("lat_end")),
                float(v("lon_end")), float(v("distance_nm")), float(v("course_deg")), float(v("speed_kn")),
