@@ -50,3 +50,25 @@ def synthetic_forecast():
     time = np.arange("2001-01-01", "2001-01-05", np.timedelta64(3, "h"), dtype="datetime64[s]")
     raw = synthetic_hindcast(np.arange(43.0, 52.01, 1.0), np.arange(-12.0, -0.99, 1.0), time, seed=3)
     return canonicalise(raw, source="synthetic")
+
+
+STORM_CENTRE = (46.5, -8.0)
+START, END = (45.0, -8.0), (48.0, -8.0)
+
+
+@functools.cache
+def storm(passing: bool = False):
+    """A storm (8 m Hs at the centre, R = 120 km) on the meridian 8°W between START and END, 3 days 3-hourly.
+
+    ``passing=False``: it stays there. ``passing=True``: it stays for 24 h, then runs west out of the way by +33 h.
+    """
+    from seakeep_core.metocean import canonicalise
+    from seakeep_core.routing import storm_forecast
+
+    time = np.arange("2001-01-01", "2001-01-04", np.timedelta64(3, "h"), dtype="datetime64[s]")
+    track = [("2001-01-01", *STORM_CENTRE)]
+    if passing:
+        track += [("2001-01-02T00:00", *STORM_CENTRE), ("2001-01-02T09:00", STORM_CENTRE[0], -30.0)]
+    raw = storm_forecast(np.arange(42.0, 51.01, 0.5), np.arange(-14.0, -1.99, 0.5), time, track=track, peak_hs=8.0,
+                         radius_km=120.0, background_hs=1.0, swell_hs=0.8)
+    return canonicalise(raw, source="synthetic storm")
