@@ -36,6 +36,12 @@ def _parser() -> argparse.ArgumentParser:
     voy.add_argument("--overwrite", action="store_true",
                      help="replace the output folder even if seakeep did not write it")
     voy.add_argument("--quiet", action="store_true", help="no progress bar")
+    rte = sub.add_parser("route", help="optimise a route through a forecast under every motion criterion")
+    rte.add_argument("route", type=Path, help="route TOML file")
+    rte.add_argument("--out", type=Path, default=None, help="output folder (default: <route name>-results beside it)")
+    rte.add_argument("--overwrite", action="store_true",
+                     help="replace the output folder even if seakeep did not write it")
+    rte.add_argument("--quiet", action="store_true", help="no progress bar")
     sub.add_parser("plugins", help="list the installed plugin components")
     hydro = sub.add_parser("hydro", help="hydrodynamic databases")
     hsub = hydro.add_subparsers(dest="hydro_command", metavar="HYDRO_COMMAND")
@@ -78,6 +84,19 @@ def _cmd_voyage(args) -> int:
     vf = load_voyage(args.voyage)
     with ProgressReporter(enabled=not args.quiet) as bar:
         files = run_voyage(vf, out, progress=bar, overwrite=args.overwrite)
+    return _wrote(out, files)
+
+
+def _cmd_route(args) -> int:
+    from ._outdir import check_output_directory, default_output_dir
+    from .routing._file import load_route
+    from .routing._run import run_route
+
+    out = args.out or default_output_dir(args.route)
+    check_output_directory(out, overwrite=args.overwrite)  # refuse before loading anything
+    rf = load_route(args.route)
+    with ProgressReporter(enabled=not args.quiet) as bar:
+        files = run_route(rf, out, progress=bar, overwrite=args.overwrite)
     return _wrote(out, files)
 
 
@@ -161,7 +180,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
     commands = {"run": _cmd_run, "validate": _cmd_validate, "plugins": _cmd_plugins, "hydro": _cmd_hydro,
-                "voyage": _cmd_voyage, "onboard": _cmd_onboard}
+                "voyage": _cmd_voyage, "route": _cmd_route, "onboard": _cmd_onboard}
     if args.command is None:
         parser.print_help()
         return 2

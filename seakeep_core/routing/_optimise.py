@@ -78,8 +78,12 @@ def _check_coverage(forecast, points, departure) -> None:
         raise InputError(f"departure {departure} is outside the forecast's record {t[0]} … {t[-1]}")
 
 
-def great_circle_segments(start, end, spacing: float) -> tuple[Segments, object]:
-    """The great-circle route start → end cut into segments of about ``spacing`` [m] (and the Route, 1 m/s)."""
+def great_circle_segments(start, end, spacing: float) -> tuple[Segments, object, dict]:
+    """The great-circle route start → end cut into segments of about ``spacing`` [m].
+
+    Returns the segments, the :class:`~seakeep_core.voyage.Route` (at 1 m/s) and the segment ends
+    (``lat_deg``, ``lon_deg``, n + 1 points).
+    """
     from ..voyage import Route
 
     route = Route([start, end], speed_kn=1.0 / KNOT, name="great circle")
@@ -89,7 +93,7 @@ def great_circle_segments(start, end, spacing: float) -> tuple[Segments, object]
     seg = Segments(mid_lat=np.asarray(mid["lat_deg"], dtype=float), mid_lon=np.asarray(mid["lon_deg"], dtype=float),
                    heading=np.mod(heading_from_course_deg(np.asarray(mid["course_deg"], dtype=float)), 2 * np.pi),
                    length=np.full(n, route.distance / n))
-    return seg, route
+    return seg, route, route.position(edges)
 
 
 def optimise(start, end, departure, forecast: xr.Dataset, transfers, pack, *, speeds=None, speeds_kn=None,
@@ -143,6 +147,7 @@ def optimise(start, end, departure, forecast: xr.Dataset, transfers, pack, *, sp
         legs violated).
     """
     from . import corridor_graph, earliest_arrival
+    from ._corridor import _land_mask
     from ._search import NoRouteError
 
     report = progress or (lambda *a: None)
@@ -159,7 +164,7 @@ def optimise(start, end, departure, forecast: xr.Dataset, transfers, pack, *, sp
     graph = corridor_graph(start, end, spacing_nm=spacing_nm, width_nm=corridor_width_nm, stencil=stencil,
                            land=land, exclusions=exclusions)
     report("graph", 1, 1)
-    gc, gc_route = great_circle_segments(start, end, spacing_nm * NM)
+    gc, gc_route, gc_ends = great_circle_segments(start, end, spacing_nm * NM)
     report("edge model", 0, 1)
     model = EdgeModel(Segments.of(graph) + gc, forecast, transfers, pack, speeds=speed_values, epoch=departure,
                       limit=1.0 - safety_margin, sea_models=sea_models, imo=imo, heading_step=heading_step)
@@ -180,6 +185,9 @@ def optimise(start, end, departure, forecast: xr.Dataset, transfers, pack, *, sp
         for k in ("_mid_lat", "_mid_lon", "_psi", "_choice"):
             legs.pop(k)
     great = _great_circle(model, graph.n_edges, gc, departure)
+    mask = _land_mask(land)
+    great["gc_on_land"] = (mask.crosses(gc_ends["lat_deg"][:-1], gc_ends["lon_deg"][:-1], gc_ends["lat_deg"][1:],
+                                        gc_ends["lon_deg"][1:]) if mask is not None else np.zeros(gc.size, bool))
     return _dataset(legs, great, model, found, graph, gc_route, departure, safety_margin)
 
 
@@ -237,7 +245,8 @@ def _dataset(legs, great, model, found, graph, gc_route, departure, safety_margi
              "gc_utilisation": ("1", "great-circle utilisation at the service speed (NaN: beyond the forecast)"),
              "gc_governing": (None, "great-circle governing criterion"),
              "gc_violated": (None, "great-circle segment over the limit or in an IMO zone"),
-             "gc_hs": ("m", "total significant wave height met on the great circle")}
+             "gc_hs": ("m", "total significant wave height met on the great circle"),
+             "gc_on_land": (None, "great-circle segment crosses land (the land mask)")}
     data = {}
     for k, v in {**legs, **great}.items():
         if k.startswith("_"):
@@ -259,7 +268,7 @@ def _dataset(legs, great, model, found, graph, gc_route, departure, safety_margi
              "gc_max_utilisation": float(np.nanmax(great["gc_utilisation"])) if np.any(
                  np.isfinite(great["gc_utilisation"])) else float("nan"),
              "gc_legs_violated": int(np.sum(great["gc_violated"])), "gc_legs": int(great["gc_violated"].size),
-             "gc_within_forecast": int(great["_covered"]),
+             "gc_within_forecast": int(great["_covered"]), "gc_legs_on_land": int(np.sum(great["gc_on_land"])),
              "criteria": ", ".join(c.key for c in model.criteria)}
     if "recheck_ok" in legs:
         attrs["recheck_all_ok"] = int(np.all(legs["recheck_ok"]))

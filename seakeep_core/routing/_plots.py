@@ -78,11 +78,13 @@ def plot_route_map(result, forecast, path, *, land=None, panels: int = 4, tick_h
     times = t[0] + (t[-1] - t[0]) * np.linspace(0.0, 1.0, panels)
     hs_all = box["hs"].interp(time=times.astype("datetime64[ns]")).values
     vmax = float(np.nanmax(hs_all))
-    cols = min(panels, 2)
-    rows = int(np.ceil(panels / cols))
     aspect = 1.0 / np.cos(np.deg2rad(0.5 * (la0 + la1)))
-    fig, axes = plt.subplots(rows, cols, figsize=(5.2 * cols, 4.4 * rows), layout="constrained", squeeze=False,
-                             sharex=True, sharey=True)
+    ratio = (la1 - la0) * aspect / (lo1 - lo0)  # panel height / width
+    cols = panels if ratio > 1.2 else min(panels, 2)
+    rows = int(np.ceil(panels / cols))
+    width = 3.4 if cols > 2 else 4.8
+    fig, axes = plt.subplots(rows, cols, figsize=(width * cols + 1.2, width * ratio * rows + 0.8),
+                             layout="constrained", squeeze=False, sharex=True, sharey=True)
     hours = _hours(t, t[0])
     ticks = np.arange(tick_hours, hours[-1], tick_hours)
     tick_lat, tick_lon = np.interp(ticks, hours, lat), np.interp(ticks, hours, lon)
@@ -128,23 +130,25 @@ def plot_utilisation_along_route(result, path) -> Path:
     fig, (ax, sx) = plt.subplots(2, 1, figsize=(9, 5.6), sharex=True, layout="constrained",
                                  gridspec_kw={"height_ratios": [2, 1]})
     limit = float(result.attrs["utilisation_limit"])
-    x = np.column_stack([dep, arr]).ravel()
-    ax.plot(x, np.repeat(result["utilisation"].values, 2), color="tab:red", lw=1.6, label="optimised route (tables)")
+    ax.hlines(result["utilisation"].values, dep, arr, color="tab:red", lw=1.8, label="optimised route (tables)")
     if "recheck_utilisation" in result:
         ax.plot(0.5 * (dep + arr), result["recheck_utilisation"].values, ".", color="k", ms=3,
                 label="re-check (direct kernel)")
     gc_t = _hours(result["gc_depart"].values, origin)
     gc_u = result["gc_utilisation"].values
-    ax.step(gc_t, gc_u, where="post", color="tab:blue", lw=1.2, ls="--",
-            label=f"great circle at service speed ({int(result.attrs['gc_legs_violated'])} legs violated)")
+    gc_end = np.append(gc_t[1:], float(result.attrs["gc_duration_h"]))
+    ax.hlines(gc_u, gc_t, gc_end, color="tab:blue", lw=1.4,
+              label=f"great circle at service speed ({int(result.attrs['gc_legs_violated'])} legs violated, "
+                    f"{int(result.attrs.get('gc_legs_on_land', 0))} cross land)")
     ax.axhline(limit, color="k", lw=0.8)
     ax.text(0.0, limit, f" limit {limit:g}", va="bottom", fontsize=8)
     ax.set_ylabel("max utilisation over criteria [-]")
     ax.set_title("utilisation along the route (statistic / allowable, largest over criteria)", fontsize=10)
     ax.legend(fontsize=8, loc="upper right")
     ax.grid(alpha=0.3)
-    sx.plot(x, np.repeat(result["speed_kn"].values, 2), color="tab:red", lw=1.6, label="speed through the water")
+    sx.hlines(result["speed_kn"].values, dep, arr, color="tab:red", lw=1.8, label="speed through the water")
     sx.set_ylabel("speed [kn]")
+    sx.set_ylim(0.0, 1.1 * float(result["speed_kn"].max()))
     sx.set_xlabel("time from departure [h]")
     wait = result["wait_h"].values > 0
     if np.any(wait):

@@ -99,6 +99,7 @@ def write_summary(result, out: Path, title: str) -> Path:
              f"| max utilisation [-] | {a['max_utilisation']:.3f} | {a['gc_max_utilisation']:.3f} |",
              f"| legs over the limit {a['utilisation_limit']:g} | 0 of {result.sizes['leg']} | "
              f"{a['gc_legs_violated']} of {a['gc_legs']} |",
+             f"| legs crossing land | 0 | {a['gc_legs_on_land']} of {a['gc_legs']} |",
              "", f"speed set [kn]: {a['speeds_kn']}; speeds sailed {speeds.min():.1f}–{speeds.max():.1f} kn; "
              f"total wait {a['total_wait_h']:.1f} h; criteria: {a['criteria']}",
              f"graph: {a['graph_nodes']} nodes, {a['graph_edges']} edges; {a['nodes_expanded']} nodes expanded"]
