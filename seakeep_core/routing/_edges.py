@@ -282,6 +282,16 @@ class EdgeModel:
             closed = z if closed is None else closed | z
         return closed
 
+    def with_limit(self, limit: float) -> EdgeModel:
+        """The same model (tables and forecast shared) with another utilisation limit in (0, 1]."""
+        import copy
+
+        if not (np.isfinite(limit) and 0 < limit <= 1):
+            raise InputError(f"the utilisation limit must be in (0, 1] (1 − safety margin), got {limit!r}")
+        other = copy.copy(self)
+        other.limit = float(limit)
+        return other
+
     def ratio(self, part: str) -> float:
         """T_file / Tp [-] of a partition's period variable under its sea model."""
         return self._ratio[part]

@@ -12,6 +12,7 @@ from ..analysis._fields import Field as F
 from ..analysis._load import read_toml
 from ..errors import AnalysisFileError, SeakeepError
 from ..voyage._file import _time
+from ._optimise import check_coverage
 
 POSITIVE = {"exclusive_minimum": 0.0}
 ROUTE = {
@@ -179,9 +180,20 @@ def load_route(path) -> RouteFile:
         raise checker.fail("graph.stencil", graph["stencil"], "8, 16, 32 or 48 directions")
     waits = doc["waits"] or checker.table({}, WAITS, "waits")
     output = doc["output"] or checker.table({}, OUTPUT, "output")
+    forecast = _forecast(checker, doc["forecast"])
+    try:  # before any motions are solved: the start, end and departure inside the forecast
+        check_coverage(forecast, {"route.start": r["start"], "route.end": r["end"]}, departure)
+    except SeakeepError as exc:
+        raise AnalysisFileError(f"{path}: {exc}") from None
+    if graph["land"]:
+        from ._land import LandMask
+
+        for key in ("start", "end"):
+            if bool(LandMask().is_land(np.array([r[key][0]]), np.array([r[key][1]]))[0]):
+                raise checker.fail(f"route.{key}", r[key], "a position at sea (it is on land by global-land-mask)")
     return RouteFile(file=path, title=doc["title"], name=r["name"], analysis=analysis,
                      start=tuple(float(v) for v in r["start"]), end=tuple(float(v) for v in r["end"]),
                      departure=departure, speeds=_speeds(checker, doc["speeds"]),
-                     forecast=_forecast(checker, doc["forecast"]), graph=graph, max_wait=waits["max_h"] * 3600.0,
+                     forecast=forecast, graph=graph, max_wait=waits["max_h"] * 3600.0,
                      wait_step=waits["step_h"] * 3600.0, safety_margin=float(doc["safety_margin"]), imo=doc["imo"],
                      output=output)

@@ -62,7 +62,7 @@ def _speeds(speeds, speeds_kn) -> np.ndarray:
     return arr
 
 
-def _check_coverage(forecast, points, departure) -> None:
+def check_coverage(forecast, points, departure) -> None:
     """Start and end inside the forecast's grid, the departure inside its record."""
     lat, lon = forecast["lat"].values.astype(float), forecast["lon"].values.astype(float)
     half_lat = np.abs(np.diff(lat)).max() / 2 if lat.size > 1 else 0.5
@@ -159,7 +159,7 @@ def optimise(start, end, departure, forecast: xr.Dataset, transfers, pack, *, sp
     if not (np.isfinite(safety_margin) and 0 <= safety_margin < 1):
         raise InputError(f"safety_margin must be in [0, 1), got {safety_margin!r}")
     speed_values = _speeds(speeds, speeds_kn)
-    _check_coverage(forecast, {"start": start, "end": end}, departure)
+    check_coverage(forecast, {"start": start, "end": end}, departure)
     report("graph", 0, 1)
     graph = corridor_graph(start, end, spacing_nm=spacing_nm, width_nm=corridor_width_nm, stencil=stencil,
                            land=land, exclusions=exclusions)

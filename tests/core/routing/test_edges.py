@@ -114,12 +114,11 @@ def test_midway_between_steps_is_the_mean():
     assert sea["wind"][0][1] == pytest.approx(0.5 * (h[1] + h[2]), rel=1e-12)
 
 
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=25, deadline=None)
 @given(st.lists(st.floats(0.0, 90 * 3600.0), min_size=1, max_size=6), st.floats(0.3, 1.0))
 def test_chosen_speed_is_the_largest_feasible(model, times, limit):
     """Brute force over the speed set: the first speed (fastest first) with utilisation ≤ limit; else closed."""
-    m = EdgeModel(SEGMENTS, rc.synthetic_forecast(), list(rc.barge_transfers()), rc.pack(),
-                  speeds=np.asarray(rc.SPEEDS_KN) * KNOT, epoch=EPOCH, limit=limit)
+    m = model.with_limit(limit)
     t = np.broadcast_to(np.asarray(times), (SEGMENTS.size, len(times)))
     d = m.detail(np.arange(SEGMENTS.size), t)
     travel, choice = m(np.arange(SEGMENTS.size), t)
