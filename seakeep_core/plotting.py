@@ -146,3 +146,27 @@ def plot_rao_comparison(raos: dict, path, *, dof: str = "roll", heading=None, sp
     save_figure(fig, path)
     plt.close(fig)
     return Path(path)
+
+
+def land_grid(is_land, lat_range, lon_range, *, max_points: int = 600):
+    """(lon, lat, mask) of ``is_land(lat, lon)`` [deg → bool] on a regular grid for drawing land on a map.
+
+    The step is 0.04° or coarser so that no axis has more than ``max_points`` samples.
+    """
+    step = max(0.04, (lat_range[1] - lat_range[0]) / max_points, (lon_range[1] - lon_range[0]) / max_points)
+    lat = np.clip(np.arange(lat_range[0], lat_range[1] + step / 2, step), -90.0, 90.0)
+    lon = np.arange(lon_range[0], lon_range[1] + step / 2, step)
+    glat, glon = np.meshgrid(lat, lon, indexing="ij")
+    wrapped = (glon + 180.0) % 360.0 - 180.0
+    return lon, lat, np.asarray(is_land(glat.ravel(), wrapped.ravel()), dtype=bool).reshape(glat.shape)
+
+
+def draw_land(ax, grid, *, zorder: float = 1.5) -> None:
+    """Fill the land of :func:`land_grid` in grey with a dark coastline (nothing for ``None`` or all sea)."""
+    if grid is None:
+        return
+    lon, lat, mask = grid
+    if not mask.any():
+        return
+    ax.contourf(lon, lat, mask.astype(float), levels=[0.5, 1.5], colors=["0.72"], zorder=zorder)
+    ax.contour(lon, lat, mask.astype(float), levels=[0.5], colors=["0.25"], linewidths=0.6, zorder=zorder)

@@ -6,6 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..plotting import draw_land, land_grid
+
 
 def _pyplot():
     import matplotlib
@@ -18,27 +20,6 @@ def _pyplot():
 
 def _hours(times, origin) -> np.ndarray:
     return (np.asarray(times, dtype="datetime64[s]") - np.datetime64(origin, "s")).astype(float) / 3600.0
-
-
-def land_grid(land, lat_range, lon_range, step: float = 0.04):
-    """(lon, lat, mask) of ``land.is_land`` on a regular grid [deg] for drawing; None without a mask."""
-    if land is None or land is False:
-        return None
-    lat = np.arange(lat_range[0], lat_range[1] + step / 2, step)
-    lon = np.arange(lon_range[0], lon_range[1] + step / 2, step)
-    glat, glon = np.meshgrid(lat, lon, indexing="ij")
-    return lon, lat, np.asarray(land.is_land(glat.ravel(), glon.ravel()), dtype=bool).reshape(glat.shape)
-
-
-def draw_land(ax, grid) -> None:
-    """Fill the land of :func:`land_grid` in grey with a dark coastline."""
-    if grid is None:
-        return
-    lon, lat, mask = grid
-    if not mask.any():
-        return
-    ax.contourf(lon, lat, mask.astype(float), levels=[0.5, 1.5], colors=["0.72"], zorder=3)
-    ax.contour(lon, lat, mask.astype(float), levels=[0.5], colors=["0.25"], linewidths=0.6, zorder=3)
 
 
 def _track(result):
@@ -74,7 +55,7 @@ def plot_route_map(result, forecast, path, *, land=None, panels: int = 4, tick_h
     la0, la1 = min(lat.min(), gc_lat.min()) - pad, max(lat.max(), gc_lat.max()) + pad
     lo0, lo1 = min(lon.min(), gc_lon.min()) - pad, max(lon.max(), gc_lon.max()) + pad
     box = forecast.sel(lat=slice(la0, la1), lon=slice(lo0, lo1))
-    grid = land_grid(land, (la0, la1), (lo0, lo1))
+    grid = land_grid(land.is_land, (la0, la1), (lo0, lo1)) if land else None
     times = t[0] + (t[-1] - t[0]) * np.linspace(0.0, 1.0, panels)
     hs_all = box["hs"].interp(time=times.astype("datetime64[ns]")).values
     vmax = float(np.nanmax(hs_all))

@@ -44,10 +44,11 @@ def plot_voyage_utilisation(result, path, *, success_rate: float = 0.9) -> Path:
     return Path(path)
 
 
-def plot_route_map(route, hindcast, path, *, step: float = 3600.0) -> Path:
+def plot_route_map(route, hindcast, path, *, step: float = 3600.0, coastline: bool = True) -> Path:
     """The route (waypoints and track) over the hindcast's mean Hs on a plate-carrée map, PNG.
 
-    No coastline is drawn (the hindcast's NaN cells, if any, show land); axes are latitude/longitude [deg].
+    With ``coastline`` the land of global-land-mask (the routing land mask's raster) is filled in grey; axes are
+    latitude/longitude [deg].
     """
     plt = _pyplot()
     track = route.track(step)
@@ -56,6 +57,12 @@ def plot_route_map(route, hindcast, path, *, step: float = 3600.0) -> Path:
     lon, lat = hindcast["lon"].values, hindcast["lat"].values
     mesh = ax.pcolormesh(lon, lat, mean_hs, shading="nearest", cmap="Blues")
     fig.colorbar(mesh, ax=ax, label="mean Hs over the record [m]", shrink=0.6, pad=0.02)
+    if coastline:
+        from global_land_mask import globe
+
+        from ..plotting import draw_land, land_grid
+
+        draw_land(ax, land_grid(globe.is_land, ax.get_ylim(), ax.get_xlim()))
     ax.plot(track["lon_deg"], track["lat_deg"], color="tab:red", lw=1.8, label="route (geodesic legs)")
     ax.plot(route.waypoints[:, 1], route.waypoints[:, 0], "o", color="tab:red", ms=4)
     ax.annotate("departure", (route.waypoints[0, 1], route.waypoints[0, 0]), textcoords="offset points",

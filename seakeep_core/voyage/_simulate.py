@@ -140,7 +140,43 @@ def _evaluate_chunk(tables, sea, speed_index, criteria, response_index, leg, n_l
     return per_leg, worst, worst_sample, statistic
 
 
-def simulate(route: Route, hindcast: xr.Dataset, transfers: Sequence[xr.DataArray], pack, *, departures,
+def _route_key(route: Route) -> tuple:
+    """What makes two routes sail identically (waypoints and speeds; the name and departure do not matter)."""
+    return (route.waypoints.tobytes(), route.speed_kn.tobytes())
+
+
+def _simulate_routed(plan, hindcast, transfers, pack, departures, kwargs) -> xr.Dataset:
+    """The weather-routing hook: ``plan(departure) → Route``; departures with identical routes simulated together."""
+    routes, groups = {}, {}
+    for k, dep in enumerate(departures):
+        route = plan(dep)
+        if not isinstance(route, Route):
+            raise InputError(f"the route callable returned {type(route).__name__} for departure {dep}; expected a "
+                             "seakeep_core.voyage.Route")
+        key = _route_key(route)
+        routes.setdefault(key, route)
+        groups.setdefault(key, []).append(k)
+    parts, order = [], []
+    for key, members in groups.items():
+        ds = simulate(routes[key], hindcast, transfers, pack, departures=departures[members], **kwargs)
+        n = len(members)
+        ds["route_name"] = ("departure", np.full(n, routes[key].name), {"long_name": "route sailed"})
+        ds["duration_h"] = ("departure", np.full(n, ds.attrs["duration_h"]), {"units": "h"})
+        ds["distance_nm"] = ("departure", np.full(n, ds.attrs["distance_nm"]), {"units": "nmi"})
+        parts.append(ds.drop_vars("success_rate"))
+        order += members
+    out = xr.concat(parts, dim="departure", join="outer", combine_attrs="drop_conflicts", data_vars="all",
+                    coords="minimal", compat="override")
+    out = out.isel(departure=np.argsort(np.asarray(order)))
+    out["success_rate"] = ((), float(out["success"].values.mean()),
+                           {"units": "1", "long_name": "fraction of successful voyages"})
+    out.attrs.update({"route": "per departure (weather routing)", "n_routes": len(groups)})
+    for name in ("duration_h", "distance_nm"):
+        out.attrs.pop(name, None)
+    return out
+
+
+def simulate(route: Route | Callable, hindcast: xr.Dataset, transfers: Sequence[xr.DataArray], pack, *, departures,
              step: float = 3 * 3600.0, sea_models: dict | None = None, heading_step: float = np.deg2rad(2.5),
              n_periods: int = 48, chunk_size: int = 500, executor=None, energy_tolerance: float = 1e-2,
              progress: Callable[[str, int, int], None] | None = None) -> xr.Dataset:
@@ -148,8 +184,12 @@ def simulate(route: Route, hindcast: xr.Dataset, transfers: Sequence[xr.DataArra
 
     Parameters
     ----------
-    route : Route
-        The voyage plan (its own ``departure`` is ignored; ``departures`` place it in time).
+    route : Route or callable
+        The voyage plan (its own ``departure`` is ignored; ``departures`` place it in time). Or a callable
+        ``route(departure) → Route`` (the weather-routing hook, e.g. one that calls
+        :func:`seakeep_core.routing.optimise` and builds a Route from its legs): departures whose routes are
+        identical (same waypoints and speeds) are simulated together, and the result gains ``route_name``,
+        ``duration_h`` and ``distance_nm`` per departure (legs beyond a shorter route's are NaN).
     hindcast : xarray.Dataset
         Canonical met-ocean dataset (:func:`~seakeep_core.metocean.open_metocean`), gridded.
     transfers : sequence of xarray.DataArray
@@ -190,6 +230,11 @@ def simulate(route: Route, hindcast: xr.Dataset, transfers: Sequence[xr.DataArra
     from ..criteria._limiting import as_criteria
 
     departures = _departures(departures)
+    if callable(route) and not isinstance(route, Route):
+        return _simulate_routed(route, hindcast, transfers, pack, departures,
+                                {"step": step, "sea_models": sea_models, "heading_step": heading_step,
+                                 "n_periods": n_periods, "chunk_size": chunk_size, "executor": executor,
+                                 "energy_tolerance": energy_tolerance, "progress": progress})
     criteria, _ = as_criteria(pack)
     labels = [str(t.attrs.get("label") or t.name) for t in transfers]
     missing = sorted({c.response for c in criteria} - set(labels))
