@@ -33,6 +33,8 @@ from ..voyage._table import UnitHsTable, period_ratio
 
 #: forecast steps longer than this multiple of the median step are gaps the model will not bridge
 GAP_FACTOR = 1.5
+#: direction step [deg] of the spread partitions in the tables (and the re-check's direct path)
+DIRECTION_STEP_DEG = 5.0
 
 
 @attrs.frozen
@@ -105,7 +107,7 @@ class EdgeModel:
 
     def __init__(self, segments: Segments, forecast, transfers, criteria, *, speeds, epoch, limit: float = 1.0,
                  sea_models: dict | None = None, imo=None, heading_step: float = np.deg2rad(2.5),
-                 n_periods: int = 48):
+                 n_periods: int = 48, direction_step: float = np.deg2rad(DIRECTION_STEP_DEG)):
         from ..criteria._limiting import as_criteria
 
         self.segments = segments
@@ -134,7 +136,7 @@ class EdgeModel:
                              f"ImoGuidance(wave_period='tp'), got {imo.wave_period!r}")
         self.forecast = forecast
         self._extract(forecast)
-        self._tables(heading_step, n_periods)
+        self._tables(heading_step, n_periods, direction_step)
 
     # -- construction ---------------------------------------------------------------------------------------
     def _match_speeds(self, transfer) -> np.ndarray:
@@ -188,8 +190,10 @@ class EdgeModel:
                 raise InputError(f"the forecast has no valid {n} (land or missing) at {grid[t]} in the cell of "
                                  f"({seg.mid_lat[e]:.3f}°, {seg.mid_lon[e]:.3f}°), which a route may cross")
 
-    def _tables(self, heading_step: float, n_periods: int) -> None:
+    def _tables(self, heading_step: float, n_periods: int, direction_step: float) -> None:
         orders = tuple(sorted({int(o) for c in self.criteria for o in c.required_orders}))
+        n = max(4, round(2 * np.pi / direction_step))
+        spread_grid = (np.arange(n) - n // 2) * (2 * np.pi / n)  # relative to the mean, centred on it
         self.tables, self._ratio = {}, {}
         for part, _, period_name, _ in self.parts:
             model = self.models.get(part)
@@ -205,7 +209,8 @@ class EdgeModel:
                 warnings.filterwarnings("ignore", message="the frequency grid", category=SeakeepWarning)
                 self.tables[part] = UnitHsTable.build(self.transfers, spectrum=factory, spreading=model.spreading,
                                                       periods=periods, heading_step=heading_step,
-                                                      speeds=self._table_speeds, orders=orders)
+                                                      speeds=self._table_speeds, orders=orders,
+                                                      direction=spread_grid)
             self._ratio[part] = ratio
 
     # -- evaluation -----------------------------------------------------------------------------------------

@@ -17,16 +17,21 @@ import numpy as np
 
 from ..errors import SeakeepWarning
 
-#: relative tolerance [-] on the utilisation for the table interpolation (measured ≤ 0.6 %, docs/routing.md)
-RECHECK_TOLERANCE = 0.01
+#: relative tolerance [-] on the utilisation for the tables' interpolation and 5° spreading grid (measured ≤ 1.2 %
+#: on the shipped example against a 1° direct path, docs/routing.md)
+RECHECK_TOLERANCE = 0.02
+#: direction step [deg] of the direct path's spread sea states (absolute grid from 0°)
+RECHECK_DIRECTION_STEP_DEG = 2.5
 
 
-def direct_utilisation(model, lat, lon, times, psi, speeds) -> np.ndarray:
+def direct_utilisation(model, lat, lon, times, psi, speeds, *, direction_step_deg: float = RECHECK_DIRECTION_STEP_DEG
+                       ) -> np.ndarray:
     """Utilisation (leg, speed) [-], largest over criteria, by the direct kernel path.
 
     ``model`` is the :class:`~seakeep_core.routing.EdgeModel` whose forecast, transfers, criteria and sea models
     are used (not its tables); ``lat``, ``lon`` [deg], ``times`` (datetime64), ``psi`` ship heading [rad, CCW from
-    East] per leg; ``speeds`` [m/s] among the transfers'.
+    East] per leg; ``speeds`` [m/s] among the transfers'. Spread partitions are discretised on an absolute
+    direction grid of ``direction_step_deg`` [deg] (finer than the tables' 5° grid about the mean).
     """
     from ..statistics import response_moments
     from ..waves import SeaState
@@ -35,16 +40,17 @@ def direct_utilisation(model, lat, lon, times, psi, speeds) -> np.ndarray:
     names = [v for p in model.parts for v in p[1:]]
     sea = model.along_track(lat, lon, np.asarray(times, dtype="datetime64[s]"), names)
     omega = model.transfers[0]["omega"].values
+    direction = np.deg2rad(np.arange(0.0, 360.0, direction_step_deg))
     out = np.empty((lat.size, len(speeds)))
     for k in range(lat.size):
         components = []
-        for part, hs, period, direction in model.parts:
+        for part, hs, period, dir_name in model.parts:
             sea_model = model.models[part]
             spectrum = sea_model.factory()(hs=float(sea[hs][k]), tp=float(sea[period][k]) / model.ratio(part))
-            components.append((spectrum, float(sea[direction][k]), sea_model.spreading))
+            components.append((spectrum, float(sea[dir_name][k]), sea_model.spreading))
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", SeakeepWarning)
-            state = SeaState.from_components(components, omega=omega)
+            state = SeaState.from_components(components, omega=omega, direction=direction)
             m = response_moments(model.transfers, state, ship_heading=float(np.mod(psi[k], 2 * np.pi)),
                                  speed=np.asarray(speeds, dtype=float), energy_tolerance=1.0)
         m = m.squeeze([d for d in ("sea_state", "ship_heading") if d in m.dims and m.sizes[d] == 1])

@@ -60,7 +60,7 @@ class UnitHsTable:
     @classmethod
     def build(cls, transfers, *, spectrum, spreading=None, periods=DEFAULT_PERIODS,
               heading_step: float = DEFAULT_HEADING_STEP, speeds=(0.0,), orders=(0, 1, 2, 4),
-              omega=None) -> UnitHsTable:
+              omega=None, direction=None) -> UnitHsTable:
         """Tabulate with one kernel call.
 
         Parameters
@@ -77,6 +77,9 @@ class UnitHsTable:
             Relative-heading step [rad]; must divide 2π.
         speeds : array_like
             Ship speeds [m/s], among the transfers'.
+        omega, direction : array_like, optional
+            Frequency grid [rad/s] (default the transfers') and the spreading's direction grid relative to the
+            mean [rad] (default 10° steps; a sharp roll resonance in oblique seas may need finer).
         """
         n = round(2 * np.pi / heading_step)
         if n < 4 or not np.isclose(n * heading_step, 2 * np.pi):
@@ -84,7 +87,8 @@ class UnitHsTable:
         beta = np.arange(n) * (2 * np.pi / n)
         m = unit_hs_moments(list(transfers), periods, spectrum=spectrum, period_kind="tp",
                             ship_heading=np.mod(-beta, 2 * np.pi), speed=np.asarray(speeds, dtype=float),
-                            wave_direction=0.0, spreading=spreading, omega=omega, orders=orders)
+                            wave_direction=0.0, spreading=spreading, omega=omega, direction=direction,
+                            orders=orders)
         units = tuple(str(u) for u in m["units"].values) if "units" in m.coords else ("",) * m.sizes["response"]
         return cls(values=np.ascontiguousarray(m.values.transpose(1, 2, 3, 0, 4)),
                    responses=tuple(str(r) for r in m["response"].values),

@@ -2,10 +2,10 @@
 
 Source of truth: the sea state read by hand from the forecast (nearest cell via xarray ``sel``, linear in time,
 directions as unit vectors), ``SeaState.from_components`` of the same wind-sea (JONSWAP γ 3.3, cos-2s s = 10) and
-swell (JONSWAP γ 5, long-crested) partitions on the transfers' frequency grid, ``response_moments`` at the edge's
-ship heading and each speed, then every criterion's ``utilisation``. Tolerance 1 % of the utilisation: the
-unit-Hs tables interpolate in ln Tp and relative heading (2.5° steps), measured ≤ 0.6 % for the voyage tables
-(tests/core/voyage/test_simulate.py) and here.
+swell (JONSWAP γ 5, long-crested) partitions on the transfers' frequency grid and a 2.5° direction grid,
+``response_moments`` at the edge's ship heading and each speed, then every criterion's ``utilisation``. Tolerance
+1 % of the utilisation: the unit-Hs tables interpolate in ln Tp and relative heading (2.5° steps) and spread the
+wind sea on 5° steps about its mean.
 """
 
 from __future__ import annotations
@@ -68,7 +68,7 @@ def _direct(lat, lon, t, psi, speeds):
             [(wind(v["hs_wind"], v["tm10_wind"] / period_ratio(wind, "tm10")), v["dir_wind"],
               sk.spreading("cos2s", s=10.0)),
              (swell(v["hs_swell"], v["tm10_swell"] / period_ratio(swell, "tm10")), v["dir_swell"], None)],
-            omega=transfers[0]["omega"].values)
+            omega=transfers[0]["omega"].values, direction=np.deg2rad(np.arange(0.0, 360.0, 2.5)))
         m = sk.response_moments(transfers, state, ship_heading=float(np.mod(psi, 2 * np.pi)), speed=speeds,
                                 energy_tolerance=1.0)
     u = np.zeros(len(speeds))
