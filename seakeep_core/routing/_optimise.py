@@ -172,7 +172,7 @@ def optimise(start, end, departure, forecast: xr.Dataset, transfers, pack, *, sp
     horizon = model.forecast_end()
     try:
         found = earliest_arrival(graph, 0.0, model, max_speed=model.max_speed, wait_step=wait_step,
-                                 max_wait=max_wait, horizon=horizon, progress=report)
+                                 max_wait=max_wait, batch=True, horizon=horizon, progress=report)
     except NoRouteError as exc:
         raise _explain(exc, model, departure) from None
     legs = _legs(graph, found, model, departure)
