@@ -116,6 +116,10 @@ class UnitHsTable:
         j = np.floor(y).astype(int) % nh
         v = (y - np.floor(y))[..., None, None]
         j1 = (j + 1) % nh
-        rows = self.values  # one contiguous (response, order) block gathered per corner
-        return ((1 - u) * ((1 - v) * rows[i, j, speed_index] + v * rows[i, j1, speed_index])
-                + u * ((1 - v) * rows[i + 1, j, speed_index] + v * rows[i + 1, j1, speed_index]))
+        n_p, _, n_s, n_r, n_o = self.values.shape
+        rows = self.values.reshape(n_p * nh * n_s, n_r, n_o)  # one contiguous (response, order) block per corner
+        s = np.asarray(speed_index)
+        a, b = (i * nh + j) * n_s + s, (i * nh + j1) * n_s + s
+        step = nh * n_s  # the next period
+        return ((1 - u) * ((1 - v) * rows.take(a, axis=0) + v * rows.take(b, axis=0))
+                + u * ((1 - v) * rows.take(a + step, axis=0) + v * rows.take(b + step, axis=0)))
