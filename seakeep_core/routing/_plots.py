@@ -125,7 +125,7 @@ def plot_utilisation_along_route(result, path) -> Path:
     ax.text(0.0, limit, f" limit {limit:g}", va="bottom", fontsize=8)
     ax.set_ylabel("max utilisation over criteria [-]")
     ax.set_title("utilisation along the route (statistic / allowable, largest over criteria)", fontsize=10)
-    ax.legend(fontsize=8, loc="upper right")
+    ax.legend(fontsize=8, loc="lower right", framealpha=0.9)
     ax.grid(alpha=0.3)
     sx.hlines(result["speed_kn"].values, dep, arr, color="tab:red", lw=1.8, label="speed through the water")
     sx.set_ylabel("speed [kn]")
