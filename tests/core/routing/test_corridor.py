@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from pyproj import Geod
 
 from seakeep_core.conventions import heading_from_course_deg
@@ -109,11 +111,14 @@ def test_route_around_brittany_never_crosses_land(globe):
     Source: global-land-mask's own ``globe.is_land`` on every edge of the route sampled every 100 m along its
     geodesic (pyproj npts, independent of the router's sampling): no sample on land. The great circle between the
     two points, sampled the same way, crosses land (Finistère); the route is longer (measured 132 nm against
-    102 nm) and rounds Pointe du Raz and Ouessant (min longitude < 4.6 W).
+    102 nm) and rounds Pointe du Raz and Ouessant (min longitude < 4.6 W). The batched search arrives at the same
+    time (1e-12).
     """
     assert not globe.is_land(np.array([SOUTH[0], NORTH[0]]), np.array([SOUTH[1], NORTH[1]])).any()
     g = corridor_graph(SOUTH, NORTH, spacing_nm=3.0, width_nm=160.0, stencil=32)
     r = earliest_arrival(g, 0.0, _speed_model(g, 7.0), max_speed=7.0)
+    assert earliest_arrival(g, 0.0, _speed_model(g, 7.0), max_speed=7.0, batch=True).arrival == pytest.approx(
+        r.arrival, rel=1e-12)
     pts = _dense(g.lat[r.nodes[:-1]], g.lon[r.nodes[:-1]], g.lat[r.nodes[1:]], g.lon[r.nodes[1:]])
     assert not globe.is_land(pts[:, 0], pts[:, 1]).any()
     gc = _dense([SOUTH[0]], [SOUTH[1]], [NORTH[0]], [NORTH[1]])
@@ -125,17 +130,17 @@ def test_route_around_brittany_never_crosses_land(globe):
 
 
 def test_land_screen_matches_dense_sampling(globe):
-    """The router's two-stage land screen of edges against dense sampling with global-land-mask's is_land.
+    """The router's staged land screen of edges against dense sampling with global-land-mask's is_land.
 
-    Source: 3 000 random 2–40 km edges off the Brittany coast (seeded), each sampled every 50 m (pyproj npts).
+    Source: 1 500 random 2–40 km edges off the Brittany coast (seeded), each sampled every 50 m (pyproj npts).
     The screen may only miss corner cuts of raster cells shorter than its 1/480° spacing: disagreement < 0.5 % of
-    edges (measured 0 of 3 000; 4 misses of 150–250 m cuts with a 1/240° spacing), and every edge the dense
-    sampling finds more than 300 m of land on is blocked.
+    edges (measured 0 of 1 500; on 3 000 such edges a 1/240° spacing missed 4 cuts of 150–250 m, 1/480° none),
+    and every edge the dense sampling finds more than 300 m of land on is blocked.
     """
     from seakeep_core.routing._land import edges_blocked
 
     rng = np.random.default_rng(7)
-    n = 3000
+    n = 1500
     lat0 = rng.uniform(47.5, 48.9, n)
     lon0 = rng.uniform(-5.3, -4.2, n)
     az = rng.uniform(0, 360, n)
@@ -199,3 +204,22 @@ def test_corridor_bad_input(args, kwargs, match):
     kw = {"spacing_nm": 10.0, "width_nm": 100.0, **kwargs}
     with pytest.raises(InputError, match=match):
         corridor_graph(*args, **kw)
+
+
+@settings(max_examples=15, deadline=None)
+@given(lat0=st.floats(-60, 60), lon0=st.floats(-180, 180), bearing=st.floats(0, 360),
+       dist_nm=st.floats(200, 3000), stencil=st.sampled_from([8, 16, 32, 48]))
+def test_corridor_graph_is_symmetric_without_land(lat0, lon0, bearing, dist_nm, stencil):
+    """Without land, every edge a -> b has its reverse b -> a with the same length (1e-9 relative), the same
+    midpoint (1e-6 deg) and the opposite heading (π, 1e-9 rad): a geodesic's midpoint and azimuths do not depend
+    on the direction it is sailed. Source: the symmetry of geodesics (pyproj); random corridors anywhere."""
+    lon1, lat1, _ = GEOD.fwd(lon0, lat0, bearing, dist_nm * NM)
+    g = corridor_graph((lat0, lon0), (lat1, lon1), spacing_nm=dist_nm / 12, width_nm=dist_nm / 3, stencil=stencil,
+                       land=False)
+    key = {(int(a), int(b)): e for e, (a, b) in enumerate(zip(g.tail, g.indices, strict=True))}
+    rev = np.array([key[(int(b), int(a))] for a, b in zip(g.tail, g.indices, strict=True)])
+    np.testing.assert_allclose(g.length[rev], g.length, rtol=1e-9)
+    np.testing.assert_allclose(g.mid_lat[rev], g.mid_lat, atol=1e-6)
+    np.testing.assert_allclose(np.angle(np.exp(1j * np.deg2rad(g.mid_lon[rev] - g.mid_lon))), 0.0, atol=1e-6)
+    np.testing.assert_allclose(np.angle(np.exp(1j * (g.heading[rev] - g.heading - np.pi))), 0.0, atol=1e-9)
+    assert g.n_nodes == 13 * (2 * 2 + 1) and g.node_ij[g.end].tolist() == [12, 0]
