@@ -1,18 +1,27 @@
-"""Routing: time-dependent earliest-arrival search on a spatial graph under an edge model.
+"""Routing: the fastest safe route through a forecast under every motion criterion (issue 13).
 
+- :func:`optimise` — corridor graph + response-based edge model + time-dependent A* with waits; every leg
+  re-checked with the direct kernel path; compared with the great circle at the service speed.
+- :class:`EdgeModel`, :class:`Segments` — sea state at a segment's midpoint and time → utilisation per speed →
+  the largest safe speed and the travel time (the ``edge_time`` of the search); :func:`speed_set`.
+- :func:`storm_forecast` — a synthetic moving-storm forecast in ERA5's layout (tests, examples).
 - :func:`corridor_graph` — a geographic grid graph in a corridor around the great circle, land and no-go
   areas removed; :func:`planar_graph` — a planar grid for analytical tests.
 - :class:`LandMask` — the global-land-mask coastline plus user polygons.
 - :func:`earliest_arrival` — label-setting A* with waiting at nodes; :class:`SearchResult`,
   :class:`NoRouteError`.
 
-See ``docs/routing-engine.md`` for the algorithm, conventions and validation.
+See ``docs/routing.md`` (use, edge model, validation) and ``docs/routing-engine.md`` (graph and search).
 """
 
 from ._corridor import corridor_graph
+from ._edges import EdgeDetail, EdgeModel, Segments
 from ._graph import STENCILS, Graph, planar_graph, stencil_offsets
 from ._land import LandMask
+from ._optimise import optimise, speed_set
 from ._search import NoRouteError, SearchResult, earliest_arrival
+from ._storm import storm_forecast
 
-__all__ = ["STENCILS", "Graph", "LandMask", "NoRouteError", "SearchResult", "corridor_graph", "earliest_arrival",
-           "planar_graph", "stencil_offsets"]
+__all__ = ["STENCILS", "EdgeDetail", "EdgeModel", "Graph", "LandMask", "NoRouteError", "SearchResult", "Segments",
+           "corridor_graph", "earliest_arrival", "optimise", "planar_graph", "speed_set", "stencil_offsets",
+           "storm_forecast"]

@@ -52,12 +52,12 @@ def _point_positions(ds, name: str) -> np.ndarray:
     return np.asarray(var.isel(time=0).values if "time" in var.dims else var.values, dtype=float)
 
 
-def plot_route_map(route, hindcast, path, *, step: float = 3600.0) -> Path:
+def plot_route_map(route, hindcast, path, *, step: float = 3600.0, coastline: bool = True) -> Path:
     """The route (waypoints and track) over the hindcast's mean Hs on a plate-carrée map, PNG.
 
-    A spectral record is drawn as the Hs of its mean spectrum per grid cell, or per site (markers).
-
-    No coastline is drawn (the hindcast's NaN cells, if any, show land); axes are latitude/longitude [deg].
+    A spectral record is drawn as the Hs of its mean spectrum per grid cell, or per site (markers). With
+    ``coastline`` the land of global-land-mask (the routing land mask's raster) is filled in grey; axes are
+    latitude/longitude [deg].
     """
     plt = _pyplot()
     track = route.track(step)
@@ -79,6 +79,12 @@ def plot_route_map(route, hindcast, path, *, step: float = 3600.0) -> Path:
                                                        *[d for d in field.dims if "lon" in d]).values,
                              shading="nearest", cmap="Blues")
     fig.colorbar(mesh, ax=ax, label=label, shrink=0.6, pad=0.02)
+    if coastline:
+        from global_land_mask import globe
+
+        from ..plotting import draw_land, land_grid
+
+        draw_land(ax, land_grid(globe.is_land, ax.get_ylim(), ax.get_xlim()))
     line_lon = np.concatenate([route.waypoints[:1, 1], track["lon_deg"], route.waypoints[-1:, 1]])
     line_lat = np.concatenate([route.waypoints[:1, 0], track["lat_deg"], route.waypoints[-1:, 0]])
     ax.plot(line_lon, line_lat, color="tab:red", lw=1.8, label="route (geodesic legs)")
