@@ -9,8 +9,11 @@ every node. The edge model is a unit-Hs-table lookup like the polar machinery's:
 departure time, Hs, Tp and the direction are interpolated (bilinear in space, linear in time); the utilisation
 of each response is Hs² × table[Tp, relative heading, speed, response] (bilinear in Tp and relative heading);
 the edge is sailed at the largest of the 5 speeds whose maximum utilisation over the 10 responses is ≤ 1, and is
-closed if none is. (R2's real seakeeping edge model replaces this synthetic one once merged; the search cost is
-the same kind: one vectorised model call per expanded node.)
+closed if none is. That synthetic model (``--edge-model synthetic``) measures the search alone; the default
+``--edge-model real`` is the seakeeping model ``optimise`` uses (:class:`seakeep_core.routing.EdgeModel`): the
+shipped barge's RAOs, 10 responses (heave, roll, pitch, sway; lateral and vertical accelerations at three
+stations) with an RMS criterion each, unit-Hs tables of wind sea + swell, a moving storm of
+:func:`~seakeep_core.routing.storm_forecast` on a 0.5° grid, 5 speeds from 16 kn down to 40 %.
 
 Prints the graph build time (once per corridor, not per route), then the time per route, nodes expanded and
 edge-model calls of A* (one node per call), the batched search (``batch=True``: all nodes final within the
@@ -133,6 +136,40 @@ class TableModel:
         return travel, choice
 
 
+class RealModel:
+    """The seakeeping edge model of ``optimise`` on the benchmark's corridor, counting calls and time."""
+
+    def __init__(self, graph):
+        import warnings
+
+        from bench_routing_edges import _transfers
+
+        from seakeep_core import SeakeepWarning
+        from seakeep_core.criteria import Rms
+        from seakeep_core.metocean import canonicalise
+        from seakeep_core.routing import EdgeModel, Segments, speed_set, storm_forecast
+
+        warnings.simplefilter("ignore", SeakeepWarning)
+        self.speeds = speed_set(16.0)
+        transfers = _transfers(self.speeds)
+        pack = [Rms(response=str(t.attrs["label"]), allowable=float(np.sqrt(np.abs(t).max())) * 0.3,
+                    id=f"{t.attrs['label']}_rms") for t in transfers]
+        time_axis = np.arange("2001-01-01", "2001-01-11T03", np.timedelta64(3, "h"), dtype="datetime64[s]")
+        fc = canonicalise(storm_forecast(np.arange(30.0, 60.01, 0.5), np.arange(-80.0, 0.01, 0.5), time_axis,
+                                         track=[("2001-01-01", 44.0, -60.0), ("2001-01-10", 50.0, -15.0)]),
+                          source="synthetic storm")
+        self.model = EdgeModel(Segments.of(graph), fc, transfers, pack, speeds=self.speeds, epoch=time_axis[0])
+        self.n_times, self.n_cells = time_axis.size, fc.sizes["lat"] * fc.sizes["lon"]
+        self.calls, self.seconds = 0, 0.0
+
+    def __call__(self, edges, t_depart):
+        t0 = time.perf_counter()
+        out = self.model(edges, t_depart)
+        self.calls += 1
+        self.seconds += time.perf_counter() - t0
+        return out
+
+
 def _best(fn, repeat):
     best, out = np.inf, None
     for _ in range(repeat):
@@ -148,6 +185,7 @@ def main() -> None:
     p.add_argument("--spacing-nm", type=float, default=10.0)
     p.add_argument("--width-nm", type=float, default=840.0)
     p.add_argument("--stencil", type=int, default=32)
+    p.add_argument("--edge-model", choices=("real", "synthetic"), default="real")
     args = p.parse_args()
     t0 = time.perf_counter()
     LandMask().is_land(0.0, 0.0)  # loads the raster (once per process)
@@ -156,7 +194,7 @@ def main() -> None:
     graph = corridor_graph(START, END, spacing_nm=args.spacing_nm, width_nm=args.width_nm, stencil=args.stencil)
     t_graph = time.perf_counter() - t0
     t0 = time.perf_counter()
-    model = TableModel(graph, forecast(), unit_table())
+    model = RealModel(graph) if args.edge_model == "real" else TableModel(graph, forecast(), unit_table())
     t_model = time.perf_counter() - t0
     kw = {"max_speed": model.speeds.max(), "wait_step": 3600.0, "max_wait": 3 * 3600.0}
 
@@ -173,15 +211,17 @@ def main() -> None:
         assert abs(res.arrival - dijk.arrival) <= 1e-9 * dijk.arrival, (name, res.arrival, dijk.arrival)
     astar = results["A*"][1][0]
     sailed = graph.length[astar.edges].sum() / 1852.0
-    speeds = SPEEDS_KN[astar.choice]
+    speeds_kn = np.sort(model.speeds) / KNOT
+    speeds = (model.speeds / KNOT)[astar.choice]
     print(f"corridor: {graph.n_nodes} nodes, {graph.n_edges} edges ({args.stencil} directions, "
           f"{args.spacing_nm:g} nm spacing, {args.width_nm:g} nm wide), built in {t_graph:.1f} s "
           f"(edge land screening included; once per corridor) after {t_mask:.1f} s loading the land mask")
-    print(f"edge model: {model.n_times} forecast steps × {model.n_cells} cells, 5 speeds × 10 responses, "
+    print(f"edge model ({args.edge_model}): {model.n_times} forecast steps × {model.n_cells} cells, 5 speeds × 10 "
+          f"responses, "
           f"{kw['max_wait'] / 3600:g} h waits in 1 h steps; set up in {t_model:.2f} s")
     print(f"route: {astar.duration / 3600:.1f} h for {sailed:.0f} nm (great circle "
           f"{graph.to_end[graph.start] / 1852:.0f} nm), {astar.edges.size} legs, {astar.total_wait / 3600:g} h waiting,"
-          f" legs below full speed: {int((speeds < SPEEDS_KN[-1]).sum())}")
+          f" legs below full speed: {int((speeds < speeds_kn[-1] - 1e-9).sum())}")
     t_dijk = results["Dijkstra"][0]
     for name, (t, (res, model_s)) in results.items():
         print(f"{name + ':':10s}{t:6.2f} s per route, {res.expanded:6d} nodes expanded, {res.calls:6d} edge-model "

@@ -164,5 +164,6 @@ def warn_thin_peaks(system, additional_damping, xi, stacklevel: int = 4) -> None
         warnings.warn(f"the {name} resonance at ω = {root:.4g} rad/s (heading {np.rad2deg(beta):.4g}°, speed "
                       f"{u:.4g} m/s) has a half-power bandwidth of {width:.3g} rad/s, only {steps:.2g} steps of the "
                       f"solve grid (fewer than {STEPS_PER_BANDWIDTH}); the peak and its statistics are "
-                      "under-resolved: keep refine=True or pass a finer omegas=", SeakeepWarning,
+                      "under-resolved: solve with refine=True (the default; its point budget may be spent on other "
+                      "peaks) or pass omegas= with finer steps around this frequency", SeakeepWarning,
                       stacklevel=stacklevel)
