@@ -142,18 +142,16 @@ class RealModel:
     def __init__(self, graph):
         import warnings
 
-        from bench_routing_edges import _transfers
+        from bench_routing_edges import _pack, _transfers
 
         from seakeep_core import SeakeepWarning
-        from seakeep_core.criteria import Rms
         from seakeep_core.metocean import canonicalise
         from seakeep_core.routing import EdgeModel, Segments, speed_set, storm_forecast
 
         warnings.simplefilter("ignore", SeakeepWarning)
         self.speeds = speed_set(16.0)
         transfers = _transfers(self.speeds)
-        pack = [Rms(response=str(t.attrs["label"]), allowable=float(np.sqrt(np.abs(t).max())) * 0.3,
-                    id=f"{t.attrs['label']}_rms") for t in transfers]
+        pack = _pack(transfers)
         time_axis = np.arange("2001-01-01", "2001-01-11T03", np.timedelta64(3, "h"), dtype="datetime64[s]")
         fc = canonicalise(storm_forecast(np.arange(30.0, 60.01, 0.5), np.arange(-80.0, 0.01, 0.5), time_axis,
                                          track=[("2001-01-01", 44.0, -60.0), ("2001-01-10", 50.0, -15.0)]),

@@ -39,6 +39,12 @@ def _transfers(speeds):
     return [r.transfer(rao) for r in motions + points]
 
 
+def _pack(transfers):
+    """One RMS criterion per response, allowable 0.3 × √(peak |H|) [response units] (some seas close edges)."""
+    return [Rms(response=str(t.attrs["label"]), allowable=float(np.sqrt(np.abs(t).max())) * 0.3,
+                id=f"{t.attrs['label']}_rms") for t in transfers]
+
+
 def main() -> None:
     p = argparse.ArgumentParser()
     p.add_argument("--repeat", type=int, default=20)
@@ -47,8 +53,7 @@ def main() -> None:
     warnings.simplefilter("ignore", sk.SeakeepWarning)
     speeds = speed_set(8.0)
     transfers = _transfers(speeds)
-    pack = [Rms(response=str(t.attrs["label"]), allowable=float(np.sqrt(np.abs(t).max())) * 0.3,
-                id=f"{t.attrs['label']}_rms") for t in transfers]
+    pack = _pack(transfers)
     time_axis = np.arange("2001-01-01", "2001-01-11", np.timedelta64(3, "h"), dtype="datetime64[s]")
     fc = canonicalise(storm_forecast(np.arange(40.0, 60.01, 0.5), np.arange(-30.0, 0.01, 0.5), time_axis,
                                      track=[("2001-01-02", 45.0, -25.0), ("2001-01-08", 55.0, -5.0)]),

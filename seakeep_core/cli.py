@@ -101,43 +101,41 @@ def _cmd_run(args) -> int:
     return _wrote(out, result.files)
 
 
-def _cmd_voyage(args) -> int:
+def _file_command(args, path, load, run) -> int:
+    """A command that reads one TOML file and writes an output folder: ``run(load(path), out, …)``.
+
+    The output folder is checked before anything is loaded (a user's folder is never replaced, nothing is half
+    written).
+    """
     from ._outdir import check_output_directory, default_output_dir
+
+    out = args.out or default_output_dir(path)
+    check_output_directory(out, overwrite=args.overwrite)  # refuse before loading anything
+    loaded = load(path)
+    with ProgressReporter(enabled=not args.quiet) as bar:
+        files = run(loaded, out, progress=bar, overwrite=args.overwrite)
+    return _wrote(out, files)
+
+
+def _cmd_voyage(args) -> int:
     from .voyage._file import load_voyage
     from .voyage._run import run_voyage
 
-    out = args.out or default_output_dir(args.voyage)
-    check_output_directory(out, overwrite=args.overwrite)  # refuse before loading anything
-    vf = load_voyage(args.voyage)
-    with ProgressReporter(enabled=not args.quiet) as bar:
-        files = run_voyage(vf, out, progress=bar, overwrite=args.overwrite)
-    return _wrote(out, files)
+    return _file_command(args, args.voyage, load_voyage, run_voyage)
 
 
 def _cmd_tune(args) -> int:
-    from ._outdir import check_output_directory, default_output_dir
     from .tuning._file import load_tune
     from .tuning._run import run_tune
 
-    out = args.out or default_output_dir(args.tune)
-    check_output_directory(out, overwrite=args.overwrite)  # refuse before loading anything
-    tf = load_tune(args.tune)
-    with ProgressReporter(enabled=not args.quiet) as bar:
-        files = run_tune(tf, out, progress=bar, overwrite=args.overwrite)
-    return _wrote(out, files)
+    return _file_command(args, args.tune, load_tune, run_tune)
 
 
 def _cmd_route(args) -> int:
-    from ._outdir import check_output_directory, default_output_dir
     from .routing._file import load_route
     from .routing._run import run_route
 
-    out = args.out or default_output_dir(args.route)
-    check_output_directory(out, overwrite=args.overwrite)  # refuse before loading anything
-    rf = load_route(args.route)
-    with ProgressReporter(enabled=not args.quiet) as bar:
-        files = run_route(rf, out, progress=bar, overwrite=args.overwrite)
-    return _wrote(out, files)
+    return _file_command(args, args.route, load_route, run_route)
 
 
 def _wrote(out, files) -> int:

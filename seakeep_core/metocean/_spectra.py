@@ -18,7 +18,7 @@ import xarray as xr
 from pyproj import Geod
 
 from ..errors import InputError
-from ._track import _nearest, _time_weights
+from ._track import _nearest, _time_weights, track_arrays
 
 _GEOD = Geod(ellps="WGS84")
 _LAT_NAMES, _LON_NAMES = ("latitude", "lat"), ("longitude", "lon")
@@ -159,12 +159,7 @@ def spectra_along_track(spectra: xr.Dataset, lat, lon, times, *, max_site_distan
     efth = spectra["efth"]
     if "time" not in efth.dims:
         raise InputError(f"the spectral record's 'efth' has no 'time' dim (dims {efth.dims})")
-    lat = np.atleast_1d(np.asarray(lat, dtype=float))
-    lon = np.atleast_1d(np.asarray(lon, dtype=float))
-    times = np.asarray(times, dtype="datetime64[s]")
-    if lat.shape != lon.shape or lat.ndim != 1 or times.shape[-1:] != lat.shape:
-        raise InputError(f"lat and lon must be 1-D of one length n and times shaped (..., n); got {lat.shape}, "
-                         f"{lon.shape}, {times.shape}")
+    lat, lon, times = track_arrays(lat, lon, times)
     lat_name, lon_name = _coordinate(spectra, _LAT_NAMES, "latitude"), _coordinate(spectra, _LON_NAMES, "longitude")
     point_dims = [d for d in efth.dims if d not in ("time", "freq", "dir")]
     if point_dims == ["site"]:

@@ -62,6 +62,17 @@ def _time_weights(grid: np.ndarray, times: np.ndarray, max_gap: np.timedelta64 |
     return i, (t - g[i]) / span
 
 
+def track_arrays(lat, lon, times) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Track positions [deg] as 1-D float arrays of one length n and times (..., n) as datetime64[s] (else error)."""
+    lat = np.atleast_1d(np.asarray(lat, dtype=float))
+    lon = np.atleast_1d(np.asarray(lon, dtype=float))
+    times = np.asarray(times, dtype="datetime64[s]")
+    if lat.shape != lon.shape or lat.ndim != 1 or times.shape[-1:] != lat.shape:
+        raise InputError(f"lat and lon must be 1-D of one length n and times shaped (..., n); got {lat.shape}, "
+                         f"{lon.shape}, {times.shape}")
+    return lat, lon, times
+
+
 def along_track(ds: xr.Dataset, lat, lon, times, *, variables: Iterable[str] | None = None,
                 max_gap: np.timedelta64 | str | None = "auto") -> xr.Dataset:
     """Sea-state parameters at track positions and times.
@@ -89,12 +100,7 @@ def along_track(ds: xr.Dataset, lat, lon, times, *, variables: Iterable[str] | N
     if "station" in ds.dims or "lat" not in ds.dims or "lon" not in ds.dims:
         raise InputError("along_track needs a gridded dataset with dims (time, lat, lon); point (station) "
                          "output cannot be followed along a track")
-    lat = np.atleast_1d(np.asarray(lat, dtype=float))
-    lon = np.atleast_1d(np.asarray(lon, dtype=float))
-    times = np.asarray(times, dtype="datetime64[s]")
-    if lat.shape != lon.shape or lat.ndim != 1 or times.shape[-1:] != lat.shape:
-        raise InputError(f"lat and lon must be 1-D of one length n and times shaped (..., n); got {lat.shape}, "
-                         f"{lon.shape}, {times.shape}")
+    lat, lon, times = track_arrays(lat, lon, times)
     names = list(ds.data_vars) if variables is None else list(variables)
     missing = [v for v in names if v not in ds.data_vars]
     if missing:

@@ -173,24 +173,16 @@ def measurement_noise(model, measurements) -> np.ndarray:
     measurement's ``duration`` goes through the statistic by the delta method (:func:`statistic_std`).
     One solve per linearisation sea state, as :func:`~seakeep_core.tuning.predict`.
     """
-    from ._predict import _solve_groups, check_measurements
+    from ._predict import check_measurements, measured_transfers
 
     measurements = check_measurements(model, measurements)
     out = np.empty(len(measurements))
-    for group in _solve_groups(model, measurements, lambda m: m.sea_state):
-        picked = [measurements[i] for i in group]
-        speeds = sorted({m.speed for m in picked}) if model.speed is None else [model.speed]
-        rao = model.solve(picked[0].sea_state, speeds=speeds)
-        transfers = {}
-        for i, m in zip(group, picked, strict=True):
-            if m.response not in transfers:
-                transfers[m.response] = model.response(m.response).transfer(rao)
-            speed = m.speed if model.speed is None else model.speed
-            try:
-                moments, integrals = encounter_noise_integrals(transfers[m.response], m.sea_state,
-                                                               ship_heading=m.ship_heading, speed=speed)
-            except InputError as exc:
-                raise InputError(f"measurement {i} ({m.name}): {exc}") from None
-            covariance = 2.0 * np.pi * integrals / m.duration
-            out[i] = statistic_std(m.statistic, moments, covariance, duration=m.duration)
+    for i, m, transfer, speed in measured_transfers(model, measurements):
+        try:
+            moments, integrals = encounter_noise_integrals(transfer, m.sea_state, ship_heading=m.ship_heading,
+                                                           speed=speed)
+        except InputError as exc:
+            raise InputError(f"measurement {i} ({m.name}): {exc}") from None
+        covariance = 2.0 * np.pi * integrals / m.duration
+        out[i] = statistic_std(m.statistic, moments, covariance, duration=m.duration)
     return out

@@ -37,15 +37,13 @@ def _solve_groups(model, items, sea_of):
     return groups.values()
 
 
-def predict(model, measurements: Sequence[Measurement]) -> np.ndarray:
-    """The model's value of each measurement's statistic [SI], in the measurements' order.
+def measured_transfers(model, measurements: list[Measurement]):
+    """For each measurement: ``(index, measurement, transfer function, speed [m/s])``, batched.
 
-    One :meth:`TuningModel.solve` per sea state when the damping is amplitude dependent (each measurement
-    is linearised in its own sea state), else one for all; speeds are solved together, each response's
-    transfer function is built once per solve. ``model.speed`` replaces the measurements' speeds when set.
+    One :meth:`TuningModel.solve` per linearisation sea state (one for all when no damping is amplitude
+    dependent), all speeds together; each response's transfer is built once per solve. ``model.speed`` replaces
+    the measurements' speeds when set.
     """
-    measurements = check_measurements(model, measurements)
-    out = np.empty(len(measurements))
     for group in _solve_groups(model, measurements, lambda m: m.sea_state):
         picked = [measurements[i] for i in group]
         speeds = sorted({m.speed for m in picked}) if model.speed is None else [model.speed]
@@ -54,7 +52,19 @@ def predict(model, measurements: Sequence[Measurement]) -> np.ndarray:
         for i, m in zip(group, picked, strict=True):
             if m.response not in transfers:
                 transfers[m.response] = model.response(m.response).transfer(rao)
-            out[i] = _one(transfers[m.response], m, m.speed if model.speed is None else model.speed)
+            yield i, m, transfers[m.response], (m.speed if model.speed is None else model.speed)
+
+
+def predict(model, measurements: Sequence[Measurement]) -> np.ndarray:
+    """The model's value of each measurement's statistic [SI], in the measurements' order.
+
+    Batched as :func:`measured_transfers`: one solve per sea state when the damping is amplitude dependent
+    (each measurement is linearised in its own sea state), else one for all.
+    """
+    measurements = check_measurements(model, measurements)
+    out = np.empty(len(measurements))
+    for i, m, transfer, speed in measured_transfers(model, measurements):
+        out[i] = _one(transfer, m, speed)
     return out
 
 
