@@ -90,8 +90,8 @@ def _limiting_hs(analysis, result, out):
     limiting.attrs["limiting_hs_method"] = ("linear shortcut (RAOs linearised once" +
                                             (f", in sea state {sea})" if sea else ")"))
     skp = {r.key for r in analysis.skpfits} & set(labels)
-    if any(m.amplitude_dependent for m in analysis.damping) and (analysis.restraints or skp):
-        why = "restraints" if analysis.restraints else f"SKP-fitted responses ({', '.join(sorted(skp))})"
+    if any(m.amplitude_dependent for m in analysis.damping) and skp:
+        why = f"SKP-fitted responses ({', '.join(sorted(skp))}): measured amplitudes, no RAO to re-linearise"
         limiting.attrs["limiting_hs_method"] += f"; the self-consistent limit does not take {why}"
     elif any(m.amplitude_dependent for m in analysis.damping):  # the RAO depends on Hs: solve for it
         from ..criteria import limiting_hs_consistent
@@ -104,7 +104,7 @@ def _limiting_hs(analysis, result, out):
                                           ship_headings=analysis.ship_headings, speeds=analysis.speeds,
                                           omegas=analysis.omegas, speed_method=analysis.speed_method,
                                           steepness_tp_ratio=tp_ratio, refine=analysis.refine,
-                                          energy_tolerance=1.0 - coverage)
+                                          energy_tolerance=1.0 - coverage, **analysis.restraints)
     result.criteria["limiting_hs"] = limiting
     write_table(limiting, out / "limiting_hs.csv")
     if analysis.output["netcdf"]:

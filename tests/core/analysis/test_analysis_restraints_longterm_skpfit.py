@@ -184,3 +184,36 @@ def test_broken_new_keys_exit_2_and_write_nothing(case, analysis_dir, capsys):
     assert "Traceback" not in err
     assert re.search(pattern, err, flags=re.S), err
     assert not out.exists() and set(analysis_dir.iterdir()) == before
+
+
+def test_restrained_run_solves_the_self_consistent_limits(tmp_path, repo_root):
+    """The shipped monohull (Ikeda roll damping, amplitude dependent) with a sway spring and held yaw: the run's
+    limiting Hs is the self-consistent one with those restraints, equal to ``limiting_hs_consistent(...,
+    restrained=, external_stiffness=)`` called directly on the analysis' inputs (1e-9: the same computation)."""
+    import shutil
+
+    from seakeep_core.analysis._criteria import _tp_ratio
+    from seakeep_core.criteria import SKP_PERIODS, limiting_hs_consistent
+
+    shutil.copytree(repo_root / "examples/monohull", tmp_path / "monohull")
+    shutil.copytree(repo_root / "examples/vessels", tmp_path / "vessels")
+    path = tmp_path / "monohull" / "analysis.toml"
+    text = path.read_text(encoding="utf-8")
+    text = text.replace("[motions]\n", '[motions]\nrestrained = ["yaw"]\nexternal_stiffness = { sway = 5.0e5 }\n', 1)
+    path.write_text(text + "\n[output]\nplots = false\n", encoding="utf-8")
+    analysis = load_analysis(path)
+    result = run_analysis(analysis, tmp_path / "out")
+    limiting = result.criteria["limiting_hs"]
+    assert "does not take" not in limiting.attrs.get("limiting_hs_method", "")
+    op = analysis.operability or {}
+    direct = limiting_hs_consistent(analysis.criteria, analysis.responses, analysis.hydrodb, analysis.loading,
+                                    damping=analysis.damping, periods=np.asarray(op.get("periods_s") or SKP_PERIODS),
+                                    spectrum=op.get("spectrum") or "issc", period_kind=op.get("period_kind") or "tz",
+                                    ship_headings=analysis.ship_headings, speeds=analysis.speeds,
+                                    steepness_tp_ratio=_tp_ratio(op.get("spectrum") or "issc",
+                                                                 op.get("period_kind") or "tz"),
+                                    energy_tolerance=1.0 - (op.get("spectrum_coverage") or 0.99),
+                                    **analysis.restraints)
+    np.testing.assert_allclose(limiting["limiting_hs"].values, direct["limiting_hs"].values, rtol=1e-9)
+    shortcut = result.criteria["limiting_hs_linear_shortcut"]["limiting_hs"].values
+    assert not np.allclose(limiting["limiting_hs"].values, shortcut, rtol=1e-3)
