@@ -117,7 +117,9 @@ def test_core_never_imports_a_plugin():
 
     Plugins reach the CLI through the ``seakeep_commands`` hook, not through an import in ``cli.py``.
     """
-    plugins = {p.name for p in (ROOT.parent / "plugins").iterdir() if p.is_dir() and p.name.startswith("seakeep_")}
+    repository_plugins = Path(__file__).resolve().parents[2] / "plugins"
+    plugins = {p.name for p in repository_plugins.iterdir() if p.is_dir() and p.name.startswith("seakeep_")}
+    assert "seakeep_onboard" in plugins
     offending = [f"{path.relative_to(ROOT)}:{line} imports {module}"
                  for path in sorted(ROOT.rglob("*.py")) for module, line in _all_imports(path)
                  if module.split(".")[0] in plugins]
