@@ -19,6 +19,7 @@ _KEYS = {
     "heave_period": ("checks.heave_period_s", "checks.allow_implausible_periods"),
     "pitch_period": ("checks.pitch_period_s", "checks.allow_implausible_periods"),
     "block_coefficient": ("checks.block_coefficient", "checks.allow_implausible_block_coefficient"),
+    "froude_number": ("checks.froude_number_max", "checks.allow_high_speed"),
 }
 
 
@@ -31,26 +32,30 @@ def physical_checks(checker: Checker, table: dict) -> PhysicalChecks:
             roll_period=table["roll_period_s"] if periods else None,
             heave_period=table["heave_period_s"] if periods else None,
             pitch_period=table["pitch_period_s"] if periods else None,
-            block_coefficient=None if table["allow_implausible_block_coefficient"] else table["block_coefficient"])
+            block_coefficient=None if table["allow_implausible_block_coefficient"] else table["block_coefficient"],
+            froude_number=None if table["allow_high_speed"] else table["froude_number_max"])
     except SeakeepError as exc:
         raise AnalysisFileError(f"{checker.file}: [checks]: {exc}") from None
 
 
-def enforce(checker: Checker, checks: PhysicalChecks, loading, given: dict, hydrodb, held=()) -> None:
+def enforce(checker: Checker, checks: PhysicalChecks, loading, given: dict, hydrodb, held=(), speeds=None,
+            speeds_key: str = "motions.speeds_kn") -> None:
     """Raise :class:`AnalysisFileError` listing every failed check, in the analysis file's keys.
 
-    ``held`` names the DOFs ``[motions] restrained`` holds (no natural-period check for them)."""
+    ``held`` names the DOFs ``[motions] restrained`` holds (no natural-period check for them); ``speeds`` [m/s]
+    are checked against the Froude-number limit, reported under ``speeds_key``."""
     db = hydrodb.interp(draft=loading.draft) if loading.draft is not None else hydrodb
     try:
         found = checks.findings(loading, db, held=tuple(held))
+        found += checks.speed_findings([] if speeds is None else speeds, db)
     except SeakeepError as exc:
         raise AnalysisFileError(f"{checker.file}: [loading]: {exc}") from None
     if not found:
         return
-    lines = [f"{checker.file}: [loading] is physically inconsistent with the hydro database "
+    lines = [f"{checker.file}: [loading] / [motions] is physically inconsistent with the hydro database "
              f"({hydrodb.attr('source_file', 'vessel.hydrodb')}):"]
     for f in found:
-        key = f"loading.{f.quantity}"
+        key = speeds_key if f.quantity == "speeds" else f"loading.{f.quantity}"
         value = given.get(f.quantity)
         shown = f"{key} = {value!r}" if value is not None else f"{key} (not given: derived from the database)"
         band, switch = _KEYS[f.override]

@@ -194,7 +194,9 @@ def load_analysis(path, *, registry: Registry | None = None) -> Analysis:
     except SeakeepError as exc:
         raise AnalysisFileError(f"{path}: [loading]: {exc}") from None
     checks = physical_checks(checker, doc["checks"] or checker.table({}, ANALYSIS["checks"].schema, "checks"))
-    enforce_checks(checker, checks, loading, loading_t, hydrodb, held=restraints.get("restrained", ()))
+    enforce_checks(checker, checks, loading, {**loading_t, "speeds": motions["speeds_kn"] or motions["speeds"]},
+                   hydrodb, held=restraints.get("restrained", ()), speeds=speeds,
+                   speeds_key="motions.speeds" if motions["speeds"] is not None else "motions.speeds_kn")
     return Analysis(file=path, title=doc["title"], vessel_name=vessel["name"], hydrodb=hydrodb, loading=loading,
                     damping=damping, speeds=speeds, headings=headings, omegas=omegas,
                     speed_method=motions["speed_method"], linearise_in=motions["linearise_in"],

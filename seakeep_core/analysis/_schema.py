@@ -89,6 +89,9 @@ CHECKS = {
     "allow_implausible_periods": F("bool", default=False, help="run although a natural period is outside its band"),
     "block_coefficient": F("numbers", length=2, default=[0.3, 1.0], help="plausible Cb = ∇/(Lpp B T) [low, high]"),
     "allow_implausible_block_coefficient": F("bool", default=False, help="run although Cb is outside its band"),
+    "froude_number_max": F("number", default=1.0, exclusive_minimum=0.0,
+                           help="largest plausible Froude number U/√(g Lpp) of [motions] speeds"),
+    "allow_high_speed": F("bool", default=False, help="run although a speed is above froude_number_max"),
 }
 POLAR = {
     "sea_states": F("strings", help="names of the [[sea_state]] tables to draw (default: all)"),

@@ -34,6 +34,17 @@ def _band(name):
     return convert
 
 
+def _positive(name):
+    def convert(value):
+        if value is None:
+            return None
+        x = float(value)
+        if not (math.isfinite(x) and x > 0):
+            raise InputError(f"PhysicalChecks.{name} must be > 0 or None, got {value!r}")
+        return x
+    return convert
+
+
 def _tolerance(value):
     if value is None:
         return None
@@ -68,6 +79,11 @@ class PhysicalChecks:
         Plausible band [-] of Cb = ∇/(Lpp·B·T) from the database's ``lpp``, ``beam`` and the draft
         (default 0.3–1.0; a box barge has 1.0); ``None`` switches it off. Skipped when the database
         does not carry ``lpp`` and ``beam``.
+    froude_number : float or None
+        Largest plausible Froude number Fn = U/√(g·Lpp) [-] of the solved speeds (default 1.0: beyond it a
+        displacement-hull database and the forward-speed corrections do not hold, and such a speed is more
+        likely a unit slip, e.g. knots where m/s are expected); ``None`` switches it off. Skipped when the
+        database does not carry ``lpp``.
 
     Examples
     --------
@@ -81,12 +97,13 @@ class PhysicalChecks:
     heave_period: tuple | None = attrs.field(default=(2.0, 20.0), converter=_band("heave_period"))
     pitch_period: tuple | None = attrs.field(default=(2.0, 20.0), converter=_band("pitch_period"))
     block_coefficient: tuple | None = attrs.field(default=(0.3, 1.0), converter=_band("block_coefficient"))
+    froude_number: float | None = attrs.field(default=1.0, converter=_positive("froude_number"))
 
     @classmethod
     def off(cls) -> PhysicalChecks:
         """No checks at all (for synthetic or deliberately unusual systems)."""
         return cls(displacement_tolerance=None, roll_period=None, heave_period=None, pitch_period=None,
-                   block_coefficient=None)
+                   block_coefficient=None, froude_number=None)
 
     def findings(self, loading, hydrodb, *, held=()) -> list[Finding]:
         """Every failed check of ``loading`` against ``hydrodb`` (already at the loading's draft).
@@ -127,6 +144,27 @@ class PhysicalChecks:
             lines += [f"  - LoadingCondition.{f.quantity}: {f.message}; to accept it deliberately pass "
                       f"checks=PhysicalChecks({f.override}=...) (or None to switch this check off)" for f in found]
             raise InputError("\n".join(lines))
+
+    def speed_findings(self, speeds, hydrodb) -> list[Finding]:
+        """The failed speed check of ``speeds`` [m/s] against the database's ``lpp`` (empty when it passes)."""
+        lpp = hydrodb.attr("lpp")
+        speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
+        if self.froude_number is None or lpp is None or not float(lpp) > 0 or speeds.size == 0:
+            return []
+        fn = float(speeds.max()) / math.sqrt(hydrodb.g * float(lpp))
+        if fn <= self.froude_number:
+            return []
+        return [Finding("speeds", f"the speed {speeds.max():.4g} m/s ({speeds.max() / 0.514444:.4g} kn) gives a Froude "
+                        f"number U/√(g·Lpp) = {fn:.3g} with the database's Lpp = {float(lpp):.4g} m, above the "
+                        f"plausible {self.froude_number:g} for the hull the database describes (a unit slip?)",
+                        "froude_number")]
+
+    def enforce_speeds(self, speeds, hydrodb) -> None:
+        """Raise :class:`InputError` when :meth:`speed_findings` finds an implausible speed (API wording)."""
+        found = self.speed_findings(speeds, hydrodb)
+        if found:
+            raise InputError(f"speeds: {found[0].message}; to accept it deliberately pass "
+                             f"checks=PhysicalChecks(froude_number=...) (or None to switch this check off)")
 
     def _period_findings(self, loading, hydrodb, held=()) -> list[Finding]:
         from ._solve import natural_periods

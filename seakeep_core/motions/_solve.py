@@ -319,6 +319,7 @@ def prepare_system(hydrodb, loading, *, damping=(), speeds=(0.0,), headings=None
     held = make_restraints(**(restraints or {}), reference_point=db.reference_point)
     if checks is not None:
         checks.enforce(loading, db, held=held.held_names)
+        checks.enforce_speeds(speeds, db)
     fixed = [m for m in models if not m.amplitude_dependent]
     varying = [m for m in models if m.amplitude_dependent]
     if refine and omegas is None:

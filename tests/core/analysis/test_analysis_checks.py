@@ -82,3 +82,24 @@ def test_api_reports_every_failed_check_and_can_be_relaxed():
     assert sk.solve_motions(db, tonnes, omegas=[0.5], checks=ok).data.shape[0] == 1
     with pytest.raises(sk.InputError, match="low < high"):
         sk.PhysicalChecks(roll_period=(40.0, 3.0))
+
+
+def test_implausible_speed_is_refused(tmp_path, capsys):
+    """150 kn for the 120 m monohull: Fn = 77.2 m/s / √(9.81 · 120 m) = 2.25, above the plausible 1.0 (a unit slip
+    or a hull the database does not describe); validate exits 2 naming motions.speeds_kn and the override key;
+    the API refuses it too and ``froude_number=None`` accepts it deliberately."""
+    path = _variant(tmp_path, "speeds_kn = [0.0, 10.0, 15.0]", "speeds_kn = [0.0, 10.0, 150.0]")
+    assert main(["validate", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert "motions.speeds_kn = [0.0, 10.0, 150.0]" in err
+    assert re.search(r"Froude number U/√\(g·Lpp\) = 2\.2\d", err) and "checks.allow_high_speed = true" in err
+    path = _variant(tmp_path, "speeds_kn = [0.0, 10.0, 15.0]", "speeds_kn = [0.0, 10.0, 150.0]",
+                    "\n[checks]\nallow_high_speed = true\n")
+    assert load_analysis(path).checks.froude_number is None
+    db = sk.open_hydrodb(EXAMPLE.parent.parent / "vessels" / "monohull" / "monohull.nc")
+    lc = sk.LoadingCondition(mass=7.94e6, cog=(58.18, 0.0, 6.53), radii_of_gyration=(6.1, 30.0, 30.0), gmt=0.71,
+                             draft=6.514)
+    with pytest.raises(sk.InputError, match=r"Froude number.*froude_number="):
+        sk.solve_motions(db, lc, omegas=[0.5], speeds=[77.2], refine=False)
+    lenient = sk.PhysicalChecks(froude_number=None)
+    assert sk.solve_motions(db, lc, omegas=[0.5], speeds=[77.2], refine=False, checks=lenient).data.shape[0] == 1
