@@ -6,6 +6,7 @@ Exit codes: 0 success, 2 user error (one clear paragraph, no traceback), 1 inter
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 import traceback
 import warnings
@@ -199,17 +200,29 @@ def _plugin_runner(command):
     return run
 
 
+_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+
+
 def _report_warnings(caught: list) -> None:
-    """Print the warnings of a run once each, grouped after everything else (never inside the progress bar)."""
-    counts: dict[str, int] = {}
+    """Print the warnings of a run once each, grouped after everything else (never inside the progress bar).
+
+    Warnings that differ only in their numbers (the same resonance warning at many headings, one per solve of a
+    sweep) are one entry: the first of them, with how many such warnings there were.
+    """
+    groups: dict[str, list[str]] = {}
     for w in caught:
         text = str(w.message)
-        counts[text] = counts.get(text, 0) + 1
-    if not counts:
+        groups.setdefault(_NUMBER.sub("#", text), []).append(text)
+    if not groups:
         return
-    print(f"seakeep: {len(counts)} warning{'s' if len(counts) > 1 else ''}:", file=sys.stderr)
-    for text, n in counts.items():
-        print(f"  - {text}" + (f" (x{n})" if n > 1 else ""), file=sys.stderr)
+    print(f"seakeep: {len(groups)} warning{'s' if len(groups) > 1 else ''}:", file=sys.stderr)
+    for texts in groups.values():
+        distinct = len(set(texts))
+        if distinct > 1:
+            suffix = f" (and {distinct - 1} more like it with other values; {len(texts)} in all)"
+        else:
+            suffix = f" (x{len(texts)})" if len(texts) > 1 else ""
+        print(f"  - {texts[0]}{suffix}", file=sys.stderr)
 
 
 def main(argv: list[str] | None = None) -> int:

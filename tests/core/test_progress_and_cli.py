@@ -64,6 +64,20 @@ def test_warnings_are_grouped_once_at_the_end(capsys):
     assert err == ["seakeep: 2 warnings:", "  - grid too coarse (x3)", "  - other"]
 
 
+def test_warnings_that_differ_only_in_numbers_are_one_entry(capsys):
+    """The same warning at many frequencies (one per solve of a sweep) is printed once, with the count."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        for w in (0.32, 0.34, 0.35, 0.35):
+            warnings.warn(f"roll resonance at ω = {w} rad/s is under-resolved", SeakeepWarning, stacklevel=1)
+        warnings.warn("other", SeakeepWarning, stacklevel=1)
+    _report_warnings(caught)
+    err = capsys.readouterr().err.splitlines()
+    assert err == ["seakeep: 2 warnings:",
+                   "  - roll resonance at ω = 0.32 rad/s is under-resolved (and 2 more like it with other values; "
+                   "4 in all)", "  - other"]
+
+
 def test_version_and_no_command(capsys):
     try:
         main(["--version"])
