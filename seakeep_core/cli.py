@@ -25,33 +25,12 @@ def _parser(plugin_commands: dict | None = None) -> argparse.ArgumentParser:
                                 "database to motions, statistics, criteria and operability.")
     p.add_argument("--version", action="version", version=f"seakeep {__version__}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
-    run = sub.add_parser("run", help="run an analysis file and write tables and figures")
-    run.add_argument("analysis", type=Path, help="analysis TOML file")
-    run.add_argument("--out", type=Path, default=None,
-                     help="output folder (default: <analysis name>-results beside the analysis file)")
-    run.add_argument("--overwrite", action="store_true",
-                     help="replace the output folder even if it holds files seakeep did not write")
-    run.add_argument("--quiet", action="store_true", help="no progress report")
+    _file_command_parser(sub, "run", "analysis", "run an analysis file and write tables and figures")
     val = sub.add_parser("validate", help="check an analysis file without computing anything")
     val.add_argument("analysis", type=Path)
-    voy = sub.add_parser("voyage", help="simulate a voyage over a hindcast: success rate and design values")
-    voy.add_argument("voyage", type=Path, help="voyage TOML file")
-    voy.add_argument("--out", type=Path, default=None, help="output folder (default: <voyage name>-results beside it)")
-    voy.add_argument("--overwrite", action="store_true",
-                     help="replace the output folder even if seakeep did not write it")
-    voy.add_argument("--quiet", action="store_true", help="no progress bar")
-    tune = sub.add_parser("tune", help="tune model parameters to measurements: estimate, identify or sweep")
-    tune.add_argument("tune", type=Path, help="tune TOML file")
-    tune.add_argument("--out", type=Path, default=None, help="output folder (default: <tune name>-results beside it)")
-    tune.add_argument("--overwrite", action="store_true",
-                      help="replace the output folder even if seakeep did not write it")
-    tune.add_argument("--quiet", action="store_true", help="no progress bar")
-    rte = sub.add_parser("route", help="optimise a route through a forecast under every motion criterion")
-    rte.add_argument("route", type=Path, help="route TOML file")
-    rte.add_argument("--out", type=Path, default=None, help="output folder (default: <route name>-results beside it)")
-    rte.add_argument("--overwrite", action="store_true",
-                     help="replace the output folder even if seakeep did not write it")
-    rte.add_argument("--quiet", action="store_true", help="no progress bar")
+    _file_command_parser(sub, "voyage", "voyage", "simulate a voyage over a hindcast: success rate and design values")
+    _file_command_parser(sub, "tune", "tune", "tune model parameters to measurements: estimate, identify or sweep")
+    _file_command_parser(sub, "route", "route", "optimise a route through a forecast under every motion criterion")
     sub.add_parser("plugins", help="list the installed plugin components")
     hydro = sub.add_parser("hydro", help="hydrodynamic databases")
     hsub = hydro.add_subparsers(dest="hydro_command", metavar="HYDRO_COMMAND")
@@ -69,6 +48,17 @@ def _parser(plugin_commands: dict | None = None) -> argparse.ArgumentParser:
     for name, command in (plugin_commands or {}).items():
         command.add_arguments(sub.add_parser(name, help=command.description))
     return p
+
+
+def _file_command_parser(sub, name: str, file: str, help: str) -> None:
+    """A subcommand reading one ``<file>`` TOML and writing ``<file name>-results/`` beside it (or ``--out``)."""
+    p = sub.add_parser(name, help=help)
+    p.add_argument(file, type=Path, help=f"{file} TOML file")
+    p.add_argument("--out", type=Path, default=None,
+                   help=f"output folder (default: <{file} name>-results beside the {file} file)")
+    p.add_argument("--overwrite", action="store_true",
+                   help="replace the output folder even if it holds files seakeep did not write")
+    p.add_argument("--quiet", action="store_true", help="no progress report")
 
 
 def _plugin_commands(argv: list[str]) -> dict:
@@ -91,15 +81,9 @@ def _plugin_commands(argv: list[str]) -> dict:
 
 
 def _cmd_run(args) -> int:
-    from ._outdir import check_output_directory, default_output_dir
     from .analysis import load_analysis, run_analysis
 
-    out = args.out or default_output_dir(args.analysis)
-    check_output_directory(out, overwrite=args.overwrite)  # refuse before loading anything
-    analysis = load_analysis(args.analysis)
-    with ProgressReporter(enabled=not args.quiet) as bar:
-        result = run_analysis(analysis, out, progress=bar, overwrite=args.overwrite)
-    return _wrote(out, result.files)
+    return _file_command(args, args.analysis, load_analysis, lambda a, out, **kw: run_analysis(a, out, **kw).files)
 
 
 def _file_command(args, path, load, run) -> int:

@@ -28,8 +28,10 @@ STANDARD_GRAVITY = 9.80665
 SEAWATER_DENSITY = 1025.0
 #: Default duration of a short-term sea state [s] (3 hours).
 DEFAULT_DURATION = 10800.0
+#: One nautical mile [m].
+NAUTICAL_MILE = 1852.0
 #: One knot [m/s].
-KNOT = 1852.0 / 3600.0
+KNOT = NAUTICAL_MILE / 3600.0
 
 
 def deg_to_rad(angle_deg):

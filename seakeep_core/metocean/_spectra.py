@@ -17,6 +17,7 @@ import numpy as np
 import xarray as xr
 from pyproj import Geod
 
+from ..conventions import NAUTICAL_MILE
 from ..errors import InputError
 from ._track import _nearest, _time_weights, track_arrays
 
@@ -118,8 +119,9 @@ def _nearest_sites(lat_s, lon_s, lat, lon, max_distance: float) -> np.ndarray:
     far = dist[np.arange(n), index] > max_distance
     if np.any(far):
         k = int(np.flatnonzero(far)[0])
-        raise InputError(f"track sample {k} at ({lat[k]:.3f}°, {lon[k]:.3f}°) is {dist[k, index[k]] / 1852.0:.0f} nm "
-                         f"from the nearest spectral site (max_site_distance {max_distance / 1852.0:.0f} nm)")
+        raise InputError(f"track sample {k} at ({lat[k]:.3f}°, {lon[k]:.3f}°) is "
+                         f"{dist[k, index[k]] / NAUTICAL_MILE:.0f} nm from the nearest spectral site "
+                         f"(max_site_distance {max_distance / NAUTICAL_MILE:.0f} nm)")
     return index
 
 
@@ -136,7 +138,7 @@ def _site_positions(ds: xr.Dataset, name: str) -> np.ndarray:
     raise InputError(f"the spectral record's {name!r} must be given per site, got dims {var.dims}")
 
 
-def spectra_along_track(spectra: xr.Dataset, lat, lon, times, *, max_site_distance: float = 60 * 1852.0,
+def spectra_along_track(spectra: xr.Dataset, lat, lon, times, *, max_site_distance: float = 60 * NAUTICAL_MILE,
                         max_gap: np.timedelta64 | str | None = "auto") -> SpectraTrack:
     """Where each sample of a track reads a spectral record (module doc).
 

@@ -14,7 +14,9 @@ import math
 import attrs
 import numpy as np
 
+from ..conventions import ms_to_knots
 from ..errors import InputError
+from ._loading import _optional_float
 
 #: default relative tolerance on ∇ = m/ρ against the database's displaced volume [-]
 DISPLACEMENT_TOLERANCE = 0.05
@@ -31,17 +33,6 @@ def _band(name):
         if not (math.isfinite(lo) and lo >= 0 and hi > lo):
             raise InputError(f"PhysicalChecks.{name} must be 0 <= low < high, got {value!r}")
         return (lo, hi)
-    return convert
-
-
-def _positive(name):
-    def convert(value):
-        if value is None:
-            return None
-        x = float(value)
-        if not (math.isfinite(x) and x > 0):
-            raise InputError(f"PhysicalChecks.{name} must be > 0 or None, got {value!r}")
-        return x
     return convert
 
 
@@ -97,7 +88,8 @@ class PhysicalChecks:
     heave_period: tuple | None = attrs.field(default=(2.0, 20.0), converter=_band("heave_period"))
     pitch_period: tuple | None = attrs.field(default=(2.0, 20.0), converter=_band("pitch_period"))
     block_coefficient: tuple | None = attrs.field(default=(0.3, 1.0), converter=_band("block_coefficient"))
-    froude_number: float | None = attrs.field(default=1.0, converter=_positive("froude_number"))
+    froude_number: float | None = attrs.field(default=1.0, converter=_optional_float("PhysicalChecks.froude_number",
+                                                                                      positive=True))
 
     @classmethod
     def off(cls) -> PhysicalChecks:
@@ -154,8 +146,8 @@ class PhysicalChecks:
         fn = float(speeds.max()) / math.sqrt(hydrodb.g * float(lpp))
         if fn <= self.froude_number:
             return []
-        return [Finding("speeds", f"the speed {speeds.max():.4g} m/s ({speeds.max() / 0.514444:.4g} kn) gives a Froude "
-                        f"number U/√(g·Lpp) = {fn:.3g} with the database's Lpp = {float(lpp):.4g} m, above the "
+        return [Finding("speeds", f"the speed {speeds.max():.4g} m/s ({ms_to_knots(speeds.max()):.4g} kn) gives a "
+                        f"Froude number U/√(g·Lpp) = {fn:.3g} with the database's Lpp = {float(lpp):.4g} m, above the "
                         f"plausible {self.froude_number:g} for the hull the database describes (a unit slip?)",
                         "froude_number")]
 

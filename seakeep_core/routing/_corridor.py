@@ -14,13 +14,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..conventions import heading_from_course_deg
+from ..conventions import NAUTICAL_MILE, heading_from_course_deg
 from ..errors import InputError
 from ..voyage._route import GEOD
 from ._graph import Graph, csr_from_pairs, stencil_offsets
 from ._land import LandMask, edges_blocked, inside_polygon, polygons
-
-NM = 1852.0
 
 
 def _point(value, name) -> tuple[float, float]:
@@ -80,15 +78,15 @@ def corridor_graph(start, end, *, spacing_nm: float, width_nm: float, stencil: i
     """
     lat0, lon0 = _point(start, "start")
     lat1, lon1 = _point(end, "end")
-    spacing = _positive(spacing_nm, "spacing_nm") * NM
-    width = _positive(width_nm, "width_nm") * NM
+    spacing = _positive(spacing_nm, "spacing_nm") * NAUTICAL_MILE
+    width = _positive(width_nm, "width_nm") * NAUTICAL_MILE
     offsets = stencil_offsets(stencil)
     mask = _land_mask(land)
     zones = polygons(exclusions, "exclusions")
     az, _, dist = GEOD.inv(lon0, lat0, lon1, lat1)
     if dist < spacing:
-        raise InputError(f"corridor_graph: start and end are {dist / NM:.3g} nm apart, less than one grid spacing "
-                         f"({spacing_nm} nm); use a finer spacing_nm")
+        raise InputError(f"corridor_graph: start and end are {dist / NAUTICAL_MILE:.3g} nm apart, less than one grid "
+                         f"spacing ({spacing_nm} nm); use a finer spacing_nm")
     n_along = round(dist / spacing)
     n_side = int(np.floor(width / 2 / spacing + 1e-9))
     s = np.arange(n_along + 1) * (dist / n_along)

@@ -29,7 +29,7 @@ import numpy as np
 from ..errors import InputError, SeakeepWarning
 from ..metocean._track import _nearest
 from ..voyage._simulate import _partitions, default_sea_models
-from ..voyage._table import UnitHsTable, period_ratio
+from ..voyage._table import UnitHsTable, period_ratio, snap_speeds
 
 #: forecast steps longer than this multiple of the median step are gaps the model will not bridge
 GAP_FACTOR = 1.5
@@ -140,18 +140,9 @@ class EdgeModel:
 
     # -- construction ---------------------------------------------------------------------------------------
     def _match_speeds(self, transfer) -> np.ndarray:
-        if "speed" not in transfer.dims:
-            if self.speeds.size > 1 or self.speeds[0] > 1e-6:
-                raise InputError("the transfers have no speed axis; solve the motions at the routing speeds")
-            return self.speeds
-        available = np.asarray(transfer["speed"].values, dtype=float)
-        far = [float(s) for s in self.speeds if not np.any(np.isclose(available, s, rtol=1e-4, atol=1e-6))]
-        if far:
-            kn = 1.0 / 0.514444
-            raise InputError(f"routing speeds {np.round(np.asarray(far) * kn, 3).tolist()} kn are not among the "
-                             f"transfers' speeds {np.round(available * kn, 3).tolist()} kn; solve the motions at "
-                             f"every routing speed")
-        return available[[int(np.argmin(np.abs(available - s))) for s in self.speeds]]
+        if "speed" not in transfer.dims and (self.speeds.size > 1 or self.speeds[0] > 1e-6):
+            raise InputError("the transfers have no speed axis; solve the motions at the routing speeds")
+        return snap_speeds(self.speeds, transfer, "routing")
 
     def _extract(self, forecast) -> None:
         """Full time series of every variable at the segments' cells, once (forecast gaps refused)."""

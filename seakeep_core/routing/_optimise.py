@@ -18,12 +18,18 @@ from collections.abc import Callable
 import numpy as np
 import xarray as xr
 
-from ..conventions import KNOT, course_deg_true, heading_from_course_deg, ms_to_knots, wave_from_deg_true
+from ..conventions import (
+    KNOT,
+    NAUTICAL_MILE,
+    course_deg_true,
+    heading_from_course_deg,
+    ms_to_knots,
+    wave_from_deg_true,
+)
 from ..errors import InputError
 from ._edges import EdgeModel, Segments
 from ._recheck import RECHECK_TOLERANCE, recheck_legs
 
-NM = 1852.0
 #: default number of speeds of the set and lowest speed as a fraction of the service speed
 N_SPEEDS, MIN_SPEED_FRACTION = 5, 0.4
 
@@ -164,7 +170,7 @@ def optimise(start, end, departure, forecast: xr.Dataset, transfers, pack, *, sp
     graph = corridor_graph(start, end, spacing_nm=spacing_nm, width_nm=corridor_width_nm, stencil=stencil,
                            land=land, exclusions=exclusions)
     report("graph", 1, 1)
-    gc, gc_route, gc_ends = great_circle_segments(start, end, spacing_nm * NM)
+    gc, gc_route, gc_ends = great_circle_segments(start, end, spacing_nm * NAUTICAL_MILE)
     report("edge model", 0, 1)
     model = EdgeModel(Segments.of(graph) + gc, forecast, transfers, pack, speeds=speed_values, epoch=departure,
                       limit=1.0 - safety_margin, sea_models=sea_models, imo=imo, heading_step=heading_step)
@@ -203,7 +209,7 @@ def _legs(graph, found, model, departure) -> dict:
             "lon_end": graph.lon[head], "depart": to_time(found.depart), "arrive": to_time(found.arrive),
             "wait_h": np.asarray(found.wait, dtype=float) / 3600.0,
             "speed_kn": ms_to_knots(model.speeds[d.choice]), "course_deg": course_deg_true(psi),
-            "distance_nm": graph.length[edges] / NM, "utilisation": d.utilisation[k, d.choice],
+            "distance_nm": graph.length[edges] / NAUTICAL_MILE, "utilisation": d.utilisation[k, d.choice],
             "governing": keys[d.governing[k, d.choice]], "hs": d.hs, "tp": d.tp,
             "wave_dir_deg": wave_from_deg_true(d.direction),
             "_mid_lat": graph.mid_lat[edges], "_mid_lon": graph.mid_lon[edges], "_psi": psi,
@@ -264,7 +270,7 @@ def _dataset(legs, great, model, found, graph, gc_route, departure, safety_margi
              "speeds_kn": ", ".join(f"{s:.2f}" for s in ms_to_knots(model.speeds)),
              "utilisation_limit": model.limit, "safety_margin": float(safety_margin),
              "recheck_tolerance": RECHECK_TOLERANCE,
-             "gc_distance_nm": gc_route.distance / NM, "gc_duration_h": gc_h,
+             "gc_distance_nm": gc_route.distance / NAUTICAL_MILE, "gc_duration_h": gc_h,
              "gc_max_utilisation": float(np.nanmax(great["gc_utilisation"])) if np.any(
                  np.isfinite(great["gc_utilisation"])) else float("nan"),
              "gc_legs_violated": int(np.sum(great["gc_violated"])), "gc_legs": int(great["gc_violated"].size),

@@ -6,16 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..plotting import draw_land, land_grid
-
-
-def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
+from ..plotting import _pyplot, draw_land, land_grid
 
 
 def _hours(times, origin) -> np.ndarray:

@@ -30,7 +30,7 @@ import attrs
 import numpy as np
 
 from ..errors import InputError
-from ._graph import Graph
+from ._graph import Graph, _frozen
 
 
 class NoRouteError(InputError):
@@ -55,12 +55,6 @@ class NoRouteError(InputError):
         self.blocked_edges = np.asarray(blocked_edges, dtype=np.int64)
         self.opens_at = opens_at
         self.opens_edge = opens_edge
-
-
-def _frozen(value) -> np.ndarray:
-    arr = np.ascontiguousarray(value)
-    arr.setflags(write=False)
-    return arr
 
 
 @attrs.frozen(eq=False)

@@ -8,6 +8,7 @@ import numpy as np
 
 from .._outdir import output_directory, relative_path
 from ..analysis._output import write_csv
+from ..plotting import _pyplot
 
 
 def run_tune(tf, out_dir, *, progress=None, overwrite: bool = False) -> list[str]:
@@ -128,15 +129,6 @@ def _label(name: str, units: str) -> str:
     if name.startswith("damping_"):
         return f"additional {name[8:]} damping ζ [-]"
     return f"{name} [{units if units != '1' else '-'}]"
-
-
-def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
 
 
 def plot_posterior(posterior, path, *, truth: dict | None = None, title: str | None = None) -> Path:

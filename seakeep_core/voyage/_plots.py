@@ -7,15 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from ..metocean import is_spectral, mean_hs
-
-
-def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
+from ..plotting import _pyplot, draw_land, land_grid
 
 
 def plot_voyage_utilisation(result, path, *, success_rate: float = 0.9) -> Path:
@@ -80,9 +72,7 @@ def plot_route_map(route, hindcast, path, *, step: float = 3600.0, coastline: bo
                              shading="nearest", cmap="Blues")
     fig.colorbar(mesh, ax=ax, label=label, shrink=0.6, pad=0.02)
     if coastline:
-        from global_land_mask import globe
-
-        from ..plotting import draw_land, land_grid
+        from global_land_mask import globe  # the 1 km raster loads on import: only when drawn
 
         draw_land(ax, land_grid(globe.is_land, ax.get_ylim(), ax.get_xlim()))
     line_lon = np.concatenate([route.waypoints[:1, 1], track["lon_deg"], route.waypoints[-1:, 1]])

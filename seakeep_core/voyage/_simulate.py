@@ -23,13 +23,13 @@ import attrs
 import numpy as np
 import xarray as xr
 
-from ..conventions import heading_from_course_deg, ms_to_knots
+from ..conventions import heading_from_course_deg
 from ..errors import InputError, SeakeepWarning
 from ..metocean import along_track, is_spectral, spectra_along_track
 from ..statistics import prepare_transfer
 from ..statistics._kernel import moment_array
 from ._route import Route
-from ._table import UnitHsTable, period_ratio
+from ._table import UnitHsTable, period_ratio, snap_speeds
 
 _PARTS = ("wind", "swell", "swell1", "swell2", "swell3")
 _PERIOD_KINDS = ("tp", "tm10", "t01", "t02")
@@ -302,7 +302,7 @@ def simulate(route: Route | Callable, hindcast: xr.Dataset, transfers: Sequence[
     track = route.track(step)
     times = departures[:, None] + np.round(track["elapsed"]).astype("timedelta64[s]")[None, :]
     psi = heading_from_course_deg(track["course_deg"])
-    speeds = _route_speeds(route, transfers)
+    speeds = snap_speeds(np.unique(route.speed), transfers[0], "route")
     speed_index = np.searchsorted(np.unique(route.speed), route.speed[track["leg"]])
     chunks = [slice(a, min(a + chunk_size, departures.size)) for a in range(0, departures.size, chunk_size)]
     if is_spectral(hindcast):
@@ -324,20 +324,6 @@ def simulate(route: Route | Callable, hindcast: xr.Dataset, transfers: Sequence[
                  track["leg"], route.n_legs) for sl in chunks]
         maxima = _run_chunks(_table_chunk, args, executor, progress)
     return _assemble(route, departures, criteria, *maxima, step, times, hs_total, parts, labels, transfers)
-
-
-def _route_speeds(route, transfers) -> np.ndarray:
-    """The route's distinct speeds [m/s], snapped to the transfers' speed values (which must hold them)."""
-    speeds = np.unique(route.speed)
-    available = np.asarray(transfers[0]["speed"].values, dtype=float) if "speed" in transfers[0].dims else None
-    if available is None:
-        return speeds
-    far = [float(s) for s in speeds if not np.any(np.isclose(available, s, rtol=1e-4, atol=1e-6))]
-    if far:
-        raise InputError(f"route speeds {np.round(ms_to_knots(far), 3).tolist()} kn are not among the "
-                         f"transfers' speeds {np.round(ms_to_knots(available), 3).tolist()} kn; solve the motions "
-                         f"at the route's speeds")
-    return available[[int(np.argmin(np.abs(available - s))) for s in speeds]]
 
 
 def _tables(hindcast, track, times, psi, transfers, speeds, models, orders, heading_step, n_periods,

@@ -13,6 +13,7 @@ from __future__ import annotations
 import attrs
 import numpy as np
 
+from ..conventions import ms_to_knots
 from ..criteria._moments import unit_hs_moments
 from ..errors import InputError
 
@@ -21,6 +22,24 @@ DEFAULT_PERIODS = np.geomspace(2.5, 30.0, 60)
 #: default relative-heading step [rad]
 DEFAULT_HEADING_STEP = np.deg2rad(2.5)
 _REFERENCE_OMEGA = np.geomspace(0.02, 40.0, 8000)
+
+
+def snap_speeds(speeds, transfer, what: str) -> np.ndarray:
+    """``speeds`` [m/s] replaced by the transfer's own speed values, each of which must be there (rtol 1e-4).
+
+    A transfer without a ``speed`` axis holds at every speed: ``speeds`` are returned as they are. ``what`` names
+    the speeds in the error ("route", "routing").
+    """
+    speeds = np.asarray(speeds, dtype=float)
+    if "speed" not in transfer.dims:
+        return speeds
+    available = np.asarray(transfer["speed"].values, dtype=float)
+    far = [float(s) for s in speeds if not np.any(np.isclose(available, s, rtol=1e-4, atol=1e-6))]
+    if far:
+        raise InputError(f"{what} speeds {np.round(ms_to_knots(np.asarray(far)), 3).tolist()} kn are not among the "
+                         f"transfers' speeds {np.round(ms_to_knots(available), 3).tolist()} kn; solve the motions "
+                         f"at every {what} speed")
+    return available[[int(np.argmin(np.abs(available - s))) for s in speeds]]
 
 
 def period_ratio(spectrum, kind: str) -> float:
