@@ -21,7 +21,16 @@ from ..errors import InputError
 DEFAULT_PERIODS = np.geomspace(2.5, 30.0, 60)
 #: default relative-heading step [rad]
 DEFAULT_HEADING_STEP = np.deg2rad(2.5)
+#: default direction step [rad] of a spread sea about its mean: on the monohull at 0 and 10 kn (cos-2s, s = 10,
+#: Tp 5–16 s) the tables' m0 is within 0.5 % of a 1° grid at 5° steps, but off by up to 7.7 % (pitch) at 10°
+DEFAULT_SPREAD_STEP = np.deg2rad(5.0)
 _REFERENCE_OMEGA = np.geomspace(0.02, 40.0, 8000)
+
+
+def spread_directions(step: float = DEFAULT_SPREAD_STEP) -> np.ndarray:
+    """Directions [rad] relative to a spread sea's mean, every ``step`` round the circle, one on the mean."""
+    n = max(4, round(2 * np.pi / step))
+    return (np.arange(n) - n // 2) * (2 * np.pi / n)
 
 
 def snap_speeds(speeds, transfer, what: str) -> np.ndarray:
@@ -79,7 +88,7 @@ class UnitHsTable:
     @classmethod
     def build(cls, transfers, *, spectrum, spreading=None, periods=DEFAULT_PERIODS,
               heading_step: float = DEFAULT_HEADING_STEP, speeds=(0.0,), orders=(0, 1, 2, 4),
-              omega=None, direction=None) -> UnitHsTable:
+              omega=None, direction=None, spread_step: float = DEFAULT_SPREAD_STEP) -> UnitHsTable:
         """Tabulate with one kernel call.
 
         Parameters
@@ -98,12 +107,17 @@ class UnitHsTable:
             Ship speeds [m/s], among the transfers'.
         omega, direction : array_like, optional
             Frequency grid [rad/s] (default the transfers') and the spreading's direction grid relative to the
-            mean [rad] (default 10° steps; a sharp roll resonance in oblique seas may need finer).
+            mean [rad] (default :func:`spread_directions` of ``spread_step``).
+        spread_step : float
+            Direction step [rad] of the default spreading grid (5°; a sharp roll resonance in oblique seas may
+            need finer).
         """
         n = round(2 * np.pi / heading_step)
         if n < 4 or not np.isclose(n * heading_step, 2 * np.pi):
             raise InputError(f"heading_step must divide 360° into at least 4 steps, got {np.rad2deg(heading_step)}°")
         beta = np.arange(n) * (2 * np.pi / n)
+        if direction is None and spreading is not None:
+            direction = spread_directions(spread_step)
         m = unit_hs_moments(list(transfers), periods, spectrum=spectrum, period_kind="tp",
                             ship_heading=np.mod(-beta, 2 * np.pi), speed=np.asarray(speeds, dtype=float),
                             wave_direction=0.0, spreading=spreading, omega=omega, direction=direction,

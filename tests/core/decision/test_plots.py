@@ -20,7 +20,7 @@ def test_plot_polar_writes_a_png(transfers, criteria, sea_swell, tmp_path, refer
     out = plot_polar(ds, tmp_path / f"polar_{reference}.png")
     with Image.open(out) as image:
         assert image.size == (1430, 770)
-        assert len(set(image.convert("RGB").getdata())) > 50  # not blank
+        assert len(np.unique(np.asarray(image.convert("RGB")).reshape(-1, 3), axis=0)) > 50  # not blank
 
 
 def test_plot_polar_refuses_other_datasets(tmp_path):

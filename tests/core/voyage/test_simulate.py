@@ -22,6 +22,8 @@ from seakeep_core.voyage._table import period_ratio
 
 SPEED = 8.0 * sk.conventions.KNOT  # the route speed, as in conftest.py
 
+#: the brute force's spreading grid: 2.5°, converged (the tables' default 5° is within 0.5 % of a 1° grid)
+FINE_DIRECTIONS = np.deg2rad(np.arange(0.0, 360.0, 2.5))
 DEPARTURES = np.arange("2001-01-02", "2001-01-08", np.timedelta64(1, "D"), dtype="datetime64[s]")
 
 
@@ -42,7 +44,7 @@ def _brute_force(route, hindcast, transfers, pack, departures):
                 [(wind(float(sea.hs_wind[k]), float(sea.tm10_wind[k]) / r_wind), float(sea.dir_wind[k]),
                   sk.spreading("cos2s", s=10.0)),
                  (swell(float(sea.hs_swell[k]), float(sea.tm10_swell[k]) / r_swell), float(sea.dir_swell[k]), None)],
-                omega=omega)
+                omega=omega, direction=FINE_DIRECTIONS)
             m = sk.response_moments(transfers, state, ship_heading=float(psi[k]), speed=SPEED, energy_tolerance=1.0)
             for c, crit in enumerate(pack):
                 mom = {int(o): np.squeeze(m.sel(response=crit.response, order=o).values) for o in m["order"].values}
