@@ -162,6 +162,35 @@ def spectra_along_track(spectra: xr.Dataset, lat, lon, times, *, max_site_distan
     if "time" not in efth.dims:
         raise InputError(f"the spectral record's 'efth' has no 'time' dim (dims {efth.dims})")
     lat, lon, times = track_arrays(lat, lon, times)
+    series, point = spectra_points(spectra, lat, lon, max_site_distance=max_site_distance)
+    grid_time = np.asarray(spectra["time"].values)
+    if grid_time.size > 1 and np.any(np.diff(grid_time) <= np.timedelta64(0, "s")):
+        raise InputError("the spectral record's times must be increasing and unique")
+    if max_gap == "auto":
+        max_gap = (np.median(np.diff(grid_time)) * 1.5) if grid_time.size > 1 else None
+    time_index, weight = _time_weights(grid_time, times, max_gap)
+    first, last = int(time_index.min()), min(int(time_index.max()) + 1, grid_time.size - 1)
+    series = series.isel(time=slice(first, last + 1)).transpose("time", "point", "freq", "dir").sortby("freq")
+    values = np.asarray(series.values, dtype=float)
+    if not np.all(np.isfinite(values)) or np.any(values < 0):
+        t, p = (int(i) for i in np.argwhere(~np.isfinite(values) | (values < 0))[0][:2])
+        k = int(np.flatnonzero(point == p)[0])
+        raise InputError(f"the spectral record has a missing or negative density at {grid_time[first + t]} for track "
+                         f"sample {k} ({lat[k]:.3f}°, {lon[k]:.3f}°)")
+    omega, direction, variance = spectra_variance(values, series["freq"].values, series["dir"].values)
+    return SpectraTrack(omega=omega, direction=direction, variance=variance, time_index=time_index - first,
+                        weight=weight, point=point.ravel())
+
+
+def spectra_points(spectra: xr.Dataset, lat, lon, *, max_site_distance: float = 60 * NAUTICAL_MILE):
+    """The record's ``efth`` at the points positions ``lat``, ``lon`` [deg] read, and which point each reads.
+
+    Point records (``site``): the nearest site by geodesic distance, farther than ``max_site_distance`` [m] → error.
+    Gridded records (``lat``/``lon`` dims): the nearest cell. Returns ``efth`` over (time, point, freq, dir) of the
+    used points only, and the index of the used point per position (n,).
+    """
+    efth = spectra["efth"]
+    lat, lon = np.atleast_1d(np.asarray(lat, dtype=float)), np.atleast_1d(np.asarray(lon, dtype=float))
     lat_name, lon_name = _coordinate(spectra, _LAT_NAMES, "latitude"), _coordinate(spectra, _LON_NAMES, "longitude")
     point_dims = [d for d in efth.dims if d not in ("time", "freq", "dir")]
     if point_dims == ["site"]:
@@ -178,28 +207,22 @@ def spectra_along_track(spectra: xr.Dataset, lat, lon, times, *, max_site_distan
     else:
         raise InputError(f"the spectral record's points must be a 'site' dim or {lat_name}/{lon_name} dims; 'efth' "
                          f"has dims {efth.dims}")
-    grid_time = np.asarray(spectra["time"].values)
-    if grid_time.size > 1 and np.any(np.diff(grid_time) <= np.timedelta64(0, "s")):
-        raise InputError("the spectral record's times must be increasing and unique")
-    if max_gap == "auto":
-        max_gap = (np.median(np.diff(grid_time)) * 1.5) if grid_time.size > 1 else None
-    time_index, weight = _time_weights(grid_time, times, max_gap)
-    first, last = int(time_index.min()), min(int(time_index.max()) + 1, grid_time.size - 1)
-    series = series.isel(time=slice(first, last + 1)).transpose("time", "point", "freq", "dir").sortby("freq")
-    values = np.asarray(series.values, dtype=float)
-    if not np.all(np.isfinite(values)) or np.any(values < 0):
-        t, p = (int(i) for i in np.argwhere(~np.isfinite(values) | (values < 0))[0][:2])
-        k = int(np.flatnonzero(point == p)[0])
-        raise InputError(f"the spectral record has a missing or negative density at {grid_time[first + t]} for track "
-                         f"sample {k} ({lat[k]:.3f}°, {lon[k]:.3f}°)")
+    return series, point.ravel()
+
+
+def spectra_variance(values, freq, dir_deg) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``efth`` values (..., freq, dir) [m²/Hz/deg, nautical coming-from] → seakeep's frame.
+
+    Returns ω [rad/s], θ [rad, direction of travel CCW from East, increasing] and the variance per (ω, θ) cell
+    [m²] (..., n_w, n_d) — the conversion of :meth:`SeaState.from_wavespectra` (frequency bins).
+    """
     from ..waves import SeaState
     from ..waves._wavespectra import nautical_from_to_theta
 
-    freq = np.asarray(series["freq"].values, dtype=float)
-    nt, npnt = values.shape[:2]
-    density = values.reshape(nt * npnt, freq.size, -1) * (180.0 / np.pi) / (2.0 * np.pi)  # m²/Hz/deg → m²·s/rad²
-    grid = SeaState.from_grid(2 * np.pi * freq, nautical_from_to_theta(series["dir"].values), density,
-                              frequency_quadrature="bins")
-    variance = np.asarray(grid.variance).reshape(nt, npnt, freq.size, -1)
-    return SpectraTrack(omega=np.asarray(grid.omega), direction=np.asarray(grid.direction), variance=variance,
-                        time_index=time_index - first, weight=weight, point=point.ravel())
+    values = np.asarray(values, dtype=float)
+    freq = np.asarray(freq, dtype=float)
+    lead = values.shape[:-2]
+    density = values.reshape(-1, freq.size, values.shape[-1]) * (180.0 / np.pi) / (2.0 * np.pi)  # → m²·s/rad²
+    grid = SeaState.from_grid(2 * np.pi * freq, nautical_from_to_theta(dir_deg), density, frequency_quadrature="bins")
+    variance = np.asarray(grid.variance).reshape(*lead, freq.size, -1)
+    return np.asarray(grid.omega), np.asarray(grid.direction), variance

@@ -78,7 +78,164 @@ class EdgeDetail:
     direction: np.ndarray  # (...) rad, propagation direction (going-to, CCW from East) of that partition
 
 
-class EdgeModel:
+def check_time_grid(grid, what: str = "the forecast") -> np.ndarray:
+    """The forecast's times as datetime64[s]: at least two steps, none longer than GAP_FACTOR × the median."""
+    grid = np.asarray(grid, dtype="datetime64[s]")
+    if grid.size < 2:
+        raise InputError(f"{what} needs at least two time steps to interpolate in time")
+    steps = np.diff(grid).astype(np.int64)
+    if np.any(steps <= 0):
+        raise InputError(f"{what}'s times must be increasing and unique")
+    gap = steps > GAP_FACTOR * np.median(steps)
+    if np.any(gap):
+        k = int(np.flatnonzero(gap)[0])
+        raise InputError(f"{what} has a gap of {np.timedelta64(int(steps[k]), 's')} between {grid[k]} and "
+                         f"{grid[k + 1]} (its usual step is {np.timedelta64(int(np.median(steps)), 's')}); "
+                         f"fill it or cut the forecast before it")
+    return grid
+
+
+class EdgeModelBase:
+    """What every edge model shares: criteria, speed set, limit, IMO zones, and :meth:`detail` from moments.
+
+    A subclass sets ``forecast``, ``time_grid`` (datetime64[s]) and ``_t`` [s from epoch] and implements
+    ``_moments(edge_ids, t)`` → (moments (..., speed, response, order) at ``self.speeds``, ``sea`` {name: (Hs [m],
+    Tp [s], θ [rad going-to CCW from East])} of the components the IMO zones check, ``inside``), plus the direct
+    path of the re-check: ``direct_utilisation(lat, lon, times, psi, speeds)`` and ``imo_closed(...)``.
+    """
+
+    #: what the model reads ("partitions" or "2-D spectra"), reported with the route
+    kind = ""
+
+    def __init__(self, segments: Segments, transfers, criteria, *, speeds, epoch, limit: float = 1.0, imo=None):
+        from ..criteria._limiting import as_criteria
+
+        self.segments = segments
+        self.criteria, _ = as_criteria(criteria)
+        if not (np.isfinite(limit) and 0 < limit <= 1):
+            raise InputError(f"the utilisation limit must be in (0, 1] (1 − safety margin), got {limit!r}")
+        self.limit = float(limit)
+        self.imo = imo
+        self.epoch = np.datetime64(epoch, "s")
+        speeds = np.asarray(speeds, dtype=float)
+        if speeds.ndim != 1 or speeds.size == 0 or np.any(~np.isfinite(speeds)) or np.any(speeds <= 0):
+            raise InputError(f"speeds must be a non-empty list of speeds > 0 m/s, got {speeds.tolist()}")
+        self.speeds = np.sort(np.unique(speeds))[::-1].copy()
+        labels = [str(t.attrs.get("label") or t.name) for t in transfers]
+        missing = sorted({c.response for c in self.criteria} - set(labels))
+        if missing:
+            raise InputError(f"the criteria name responses {missing} that are not among the transfers {labels}")
+        needed = [lab for lab in labels if any(c.response == lab for c in self.criteria)]
+        self.transfers = [transfers[labels.index(lab)] for lab in needed]
+        self.responses = needed
+        self._response_index = {lab: i for i, lab in enumerate(needed)}
+        self.orders = tuple(sorted({int(o) for c in self.criteria for o in c.required_orders}))
+        self._table_speeds = self._match_speeds(self.transfers[0])
+        if imo is not None and getattr(imo, "wave_period", "tp") != "tp":
+            raise InputError(f"routing evaluates the IMO zones with the peak period; set "
+                             f"ImoGuidance(wave_period='tp'), got {imo.wave_period!r}")
+
+    def _match_speeds(self, transfer) -> np.ndarray:
+        if "speed" not in transfer.dims and (self.speeds.size > 1 or self.speeds[0] > 1e-6):
+            raise InputError("the transfers have no speed axis; solve the motions at the routing speeds")
+        return snap_speeds(self.speeds, transfer, "routing")
+
+    def _time_weights(self, t):
+        """Forecast step before ``t`` [s from epoch], weight of the one after, and inside the forecast (bool)."""
+        g = self._t
+        inside = np.isfinite(t) & (t >= g[0]) & (t <= g[-1])
+        tt = np.where(inside, t, g[0])
+        i = np.clip(np.searchsorted(g, tt, side="right") - 1, 0, g.size - 2)
+        return i, (tt - g[i]) / (g[i + 1] - g[i]), inside
+
+    def _broadcast(self, edge_ids, t):
+        """``edge_ids`` (int) and ``t`` [s] broadcast (``edge_ids[:, None]`` against a 2-D ``t``)."""
+        ids = np.asarray(edge_ids, dtype=np.int64)
+        t = np.asarray(t, dtype=float)
+        if t.ndim == 2 and ids.ndim == 1:
+            ids = ids[:, None]
+        return np.broadcast_arrays(ids, t)
+
+    def inside(self, t) -> np.ndarray:
+        """True where ``t`` [s from epoch] is inside the forecast."""
+        return self._time_weights(np.asarray(t, dtype=float))[2]
+
+    def detail(self, edge_ids, t) -> EdgeDetail:
+        """Utilisation per speed, chosen speed and travel time of segments ``edge_ids`` departed at ``t`` [s]."""
+        ids = np.asarray(edge_ids, dtype=np.int64)
+        total, sea, inside = self._moments(ids, t)
+        psi = self.segments.heading[ids]
+        length = self.segments.length[ids]
+        if inside.ndim == 2 and ids.ndim == 1:
+            psi, length = psi[:, None], length[:, None]
+        n_speed = self.speeds.size
+        u = np.empty((len(self.criteria), *inside.shape, n_speed))
+        for c, crit in enumerate(self.criteria):
+            r = self._response_index[crit.response]
+            u[c] = crit.utilisation({o: total[..., r, k] for k, o in enumerate(self.orders)}, check=False)
+        governing = np.argmax(u, axis=0)
+        umax = np.take_along_axis(u, governing[None], axis=0)[0]
+        imo = self._imo(sea, psi) if self.imo is not None else np.zeros(umax.shape, dtype=bool)
+        ok = (umax <= self.limit) & ~imo & inside[..., None]
+        feasible = ok.any(axis=-1)
+        choice = np.where(feasible, np.argmax(ok, axis=-1), 0)
+        with np.errstate(divide="ignore"):
+            travel = np.where(feasible, length / self.speeds[choice], np.inf)
+        hs_parts = np.stack([v[0] for v in sea.values()])
+        main = np.argmax(hs_parts, axis=0)
+        pick = lambda k: np.take_along_axis(np.stack([v[k] for v in sea.values()]), main[None], 0)[0]  # noqa: E731
+        return EdgeDetail(utilisation=umax, governing=governing, imo=imo, choice=choice, feasible=feasible,
+                          travel=travel, hs=np.sqrt(np.sum(hs_parts**2, axis=0)), tp=pick(1), direction=pick(2))
+
+    def _imo(self, sea, psi) -> np.ndarray:
+        """True where an IMO MSC.1/Circ.1228 zone covers (segment, time, speed)."""
+        from ..decision._imo import zone_masks
+
+        closed = None
+        for hs, tp, d in sea.values():
+            z = zone_masks(self.imo, hs[..., None], tp[..., None], d[..., None], psi[..., None], self.speeds)
+            closed = z if closed is None else closed | z
+        return closed
+
+    def _imo_points(self, sea, psi) -> np.ndarray:
+        """(point, speed) bool from {name: (Hs, Tp, θ)} per point and the ship heading ψ [rad] per point."""
+        from ..decision._imo import zone_masks
+
+        psi = np.asarray(psi, dtype=float)[:, None]
+        closed = np.zeros((psi.shape[0], self.speeds.size), dtype=bool)
+        if self.imo is None:
+            return closed
+        for hs, tp, d in sea.values():
+            closed |= zone_masks(self.imo, np.asarray(hs)[:, None], np.asarray(tp)[:, None], np.asarray(d)[:, None],
+                                 psi, self.speeds[None, :])
+        return closed
+
+    def with_limit(self, limit: float):
+        """The same model (tables and forecast shared) with another utilisation limit in (0, 1]."""
+        import copy
+
+        if not (np.isfinite(limit) and 0 < limit <= 1):
+            raise InputError(f"the utilisation limit must be in (0, 1] (1 − safety margin), got {limit!r}")
+        other = copy.copy(self)
+        other.limit = float(limit)
+        return other
+
+    def __call__(self, edge_ids, t):
+        """The ``edge_time`` of :func:`earliest_arrival`: (travel time [s], inf when closed; speed index)."""
+        d = self.detail(edge_ids, t)
+        return d.travel, d.choice
+
+    @property
+    def max_speed(self) -> float:
+        """The largest speed of the set [m/s] (the A* heuristic's)."""
+        return float(self.speeds[0])
+
+    def forecast_end(self) -> float:
+        """End of the forecast [s from epoch]."""
+        return float(self._t[-1])
+
+
+class EdgeModel(EdgeModelBase):
     """``edge_time(edge_ids, t)`` for :func:`~seakeep_core.routing.earliest_arrival` (module docstring).
 
     Parameters
@@ -105,61 +262,32 @@ class EdgeModel:
         Grid of the unit-Hs tables (relative-heading step [rad], number of peak periods).
     """
 
+    kind = "partitions"
+
+    @property
+    def recheck_tolerance(self) -> float:
+        """Relative tolerance [-] of the re-check: the tables' interpolation, 5° spreading grid (RECHECK_TOLERANCE)."""
+        from ._recheck import RECHECK_TOLERANCE
+
+        return RECHECK_TOLERANCE
+
     def __init__(self, segments: Segments, forecast, transfers, criteria, *, speeds, epoch, limit: float = 1.0,
                  sea_models: dict | None = None, imo=None, heading_step: float = np.deg2rad(2.5),
                  n_periods: int = 48, direction_step: float = np.deg2rad(DIRECTION_STEP_DEG)):
-        from ..criteria._limiting import as_criteria
-
-        self.segments = segments
-        self.criteria, _ = as_criteria(criteria)
-        if not (np.isfinite(limit) and 0 < limit <= 1):
-            raise InputError(f"the utilisation limit must be in (0, 1] (1 − safety margin), got {limit!r}")
-        self.limit = float(limit)
-        self.imo = imo
-        self.epoch = np.datetime64(epoch, "s")
-        speeds = np.asarray(speeds, dtype=float)
-        if speeds.ndim != 1 or speeds.size == 0 or np.any(~np.isfinite(speeds)) or np.any(speeds <= 0):
-            raise InputError(f"speeds must be a non-empty list of speeds > 0 m/s, got {speeds.tolist()}")
-        self.speeds = np.sort(np.unique(speeds))[::-1].copy()
-        labels = [str(t.attrs.get("label") or t.name) for t in transfers]
-        missing = sorted({c.response for c in self.criteria} - set(labels))
-        if missing:
-            raise InputError(f"the criteria name responses {missing} that are not among the transfers {labels}")
-        needed = [lab for lab in labels if any(c.response == lab for c in self.criteria)]
-        self.transfers = [transfers[labels.index(lab)] for lab in needed]
-        self.responses = needed
-        self._response_index = {lab: i for i, lab in enumerate(needed)}
-        self._table_speeds = self._match_speeds(self.transfers[0])
+        super().__init__(segments, transfers, criteria, speeds=speeds, epoch=epoch, limit=limit, imo=imo)
         self.models = {**default_sea_models(), **(sea_models or {})}
-        if imo is not None and getattr(imo, "wave_period", "tp") != "tp":
-            raise InputError(f"routing evaluates the IMO zones with the peak period; set "
-                             f"ImoGuidance(wave_period='tp'), got {imo.wave_period!r}")
         self.forecast = forecast
         self._extract(forecast)
         self._tables(heading_step, n_periods, direction_step)
 
     # -- construction ---------------------------------------------------------------------------------------
-    def _match_speeds(self, transfer) -> np.ndarray:
-        if "speed" not in transfer.dims and (self.speeds.size > 1 or self.speeds[0] > 1e-6):
-            raise InputError("the transfers have no speed axis; solve the motions at the routing speeds")
-        return snap_speeds(self.speeds, transfer, "routing")
-
     def _extract(self, forecast) -> None:
         """Full time series of every variable at the segments' cells, once (forecast gaps refused)."""
         if "lat" not in forecast.dims or "lon" not in forecast.dims or "time" not in forecast.dims:
             raise InputError("the forecast must be gridded on (time, lat, lon); got dims "
                              f"{tuple(forecast.dims)}")
         self.parts = _partitions(forecast)
-        grid = np.asarray(forecast["time"].values, dtype="datetime64[s]")
-        if grid.size < 2:
-            raise InputError("the forecast needs at least two time steps to interpolate in time")
-        steps = np.diff(grid).astype(np.int64)
-        gap = steps > GAP_FACTOR * np.median(steps)
-        if np.any(gap):
-            k = int(np.flatnonzero(gap)[0])
-            raise InputError(f"the forecast has a gap of {np.timedelta64(int(steps[k]), 's')} between {grid[k]} and "
-                             f"{grid[k + 1]} (its usual step is {np.timedelta64(int(np.median(steps)), 's')}); "
-                             f"fill it or cut the forecast before it")
+        grid = check_time_grid(forecast["time"].values)
         self.time_grid = grid
         self._t = (grid - self.epoch).astype(np.int64).astype(float)
         seg = self.segments
@@ -182,7 +310,7 @@ class EdgeModel:
                                  f"({seg.mid_lat[e]:.3f}°, {seg.mid_lon[e]:.3f}°), which a route may cross")
 
     def _tables(self, heading_step: float, n_periods: int, direction_step: float) -> None:
-        orders = tuple(sorted({int(o) for c in self.criteria for o in c.required_orders}))
+        orders = self.orders
         n = max(4, round(2 * np.pi / direction_step))
         spread_grid = (np.arange(n) - n // 2) * (2 * np.pi / n)  # relative to the mean, centred on it
         self.tables, self._ratio = {}, {}
@@ -211,17 +339,9 @@ class EdgeModel:
         Also returns a boolean array, True where ``t`` is inside the forecast. Shapes broadcast ``t`` with
         ``edge_ids[:, None]`` when ``t`` is 2-D, else with ``edge_ids``.
         """
-        ids = np.asarray(edge_ids, dtype=np.int64)
-        t = np.asarray(t, dtype=float)
+        ids, t = self._broadcast(edge_ids, t)
         cell = self._cell[ids]
-        if t.ndim == 2 and ids.ndim == 1:
-            cell = cell[:, None]
-        cell, t = np.broadcast_arrays(cell, t)
-        g = self._t
-        inside = np.isfinite(t) & (t >= g[0]) & (t <= g[-1])
-        tt = np.where(inside, t, g[0])
-        i = np.clip(np.searchsorted(g, tt, side="right") - 1, 0, g.size - 2)
-        w = (tt - g[i]) / (g[i + 1] - g[i])
+        i, w, inside = self._time_weights(t)
         out = {}
         for part, hs_name, period_name, dir_name in self.parts:
             s = self._series
@@ -233,60 +353,20 @@ class EdgeModel:
             out[part] = (hs, tp, d)
         return out, inside
 
-    def detail(self, edge_ids, t) -> EdgeDetail:
-        """Utilisation per speed, chosen speed and travel time of segments ``edge_ids`` departed at ``t`` [s]."""
-        ids = np.asarray(edge_ids, dtype=np.int64)
-        sea, inside = self.sea(ids, t)
-        psi = self.segments.heading[ids]
-        length = self.segments.length[ids]
-        if inside.ndim == 2 and ids.ndim == 1:
-            psi, length = psi[:, None], length[:, None]
-        n_speed = self.speeds.size
-        speed_index = np.arange(n_speed)
+    def _moments(self, edge_ids, t):
+        """Moments (..., speed, response, order) from the unit-Hs tables × Hs², partitions summed."""
+        sea, inside = self.sea(edge_ids, t)
+        psi = self.segments.heading[edge_ids]
+        if inside.ndim == 2 and np.ndim(edge_ids) == 1:
+            psi = psi[:, None]
+        speed_index = np.arange(self.speeds.size)
         total = None
         for part, (hs, tp, d) in sea.items():
             beta = np.mod(d - psi, 2 * np.pi)
             m = self.tables[part].moments(tp[..., None], beta[..., None], speed_index)
             m = m * (hs**2)[..., None, None, None]
             total = m if total is None else total + m
-        orders = next(iter(self.tables.values())).orders
-        u = np.empty((len(self.criteria), *inside.shape, n_speed))
-        for c, crit in enumerate(self.criteria):
-            r = self._response_index[crit.response]
-            u[c] = crit.utilisation({o: total[..., r, k] for k, o in enumerate(orders)}, check=False)
-        governing = np.argmax(u, axis=0)
-        umax = np.take_along_axis(u, governing[None], axis=0)[0]
-        imo = self._imo(sea, psi) if self.imo is not None else np.zeros(umax.shape, dtype=bool)
-        ok = (umax <= self.limit) & ~imo & inside[..., None]
-        feasible = ok.any(axis=-1)
-        choice = np.where(feasible, np.argmax(ok, axis=-1), 0)
-        with np.errstate(divide="ignore"):
-            travel = np.where(feasible, length / self.speeds[choice], np.inf)
-        hs_parts = np.stack([v[0] for v in sea.values()])
-        main = np.argmax(hs_parts, axis=0)
-        pick = lambda k: np.take_along_axis(np.stack([v[k] for v in sea.values()]), main[None], 0)[0]  # noqa: E731
-        return EdgeDetail(utilisation=umax, governing=governing, imo=imo, choice=choice, feasible=feasible,
-                          travel=travel, hs=np.sqrt(np.sum(hs_parts**2, axis=0)), tp=pick(1), direction=pick(2))
-
-    def _imo(self, sea, psi) -> np.ndarray:
-        """True where an IMO MSC.1/Circ.1228 zone covers (segment, time, speed)."""
-        from ..decision._imo import zone_masks
-
-        closed = None
-        for hs, tp, d in sea.values():
-            z = zone_masks(self.imo, hs[..., None], tp[..., None], d[..., None], psi[..., None], self.speeds)
-            closed = z if closed is None else closed | z
-        return closed
-
-    def with_limit(self, limit: float) -> EdgeModel:
-        """The same model (tables and forecast shared) with another utilisation limit in (0, 1]."""
-        import copy
-
-        if not (np.isfinite(limit) and 0 < limit <= 1):
-            raise InputError(f"the utilisation limit must be in (0, 1] (1 − safety margin), got {limit!r}")
-        other = copy.copy(self)
-        other.limit = float(limit)
-        return other
+        return total, sea, inside
 
     def ratio(self, part: str) -> float:
         """T_file / Tp [-] of a partition's period variable under its sea model."""
@@ -300,28 +380,14 @@ class EdgeModel:
 
     def imo_closed(self, lat, lon, times, psi) -> np.ndarray:
         """(point, speed) bool: an IMO zone closes the speed at the point's sea state (read by along_track)."""
-        from ..decision._imo import zone_masks
-
-        sea = self.along_track(lat, lon, times, [v for p in self.parts for v in p[1:]])
-        closed = np.zeros((np.size(lat), self.speeds.size), dtype=bool)
         if self.imo is None:
-            return closed
-        psi = np.asarray(psi, dtype=float)[:, None]
-        for part, hs, period, direction in self.parts:
-            closed |= zone_masks(self.imo, sea[hs].values[:, None], sea[period].values[:, None] / self._ratio[part],
-                                 sea[direction].values[:, None], psi, self.speeds[None, :])
-        return closed
+            return np.zeros((np.size(lat), self.speeds.size), dtype=bool)
+        sea = self.along_track(lat, lon, times, [v for p in self.parts for v in p[1:]])
+        return self._imo_points({part: (sea[hs].values, sea[period].values / self._ratio[part], sea[direction].values)
+                                 for part, hs, period, direction in self.parts}, psi)
 
-    def __call__(self, edge_ids, t):
-        """The ``edge_time`` of :func:`earliest_arrival`: (travel time [s], inf when closed; speed index)."""
-        d = self.detail(edge_ids, t)
-        return d.travel, d.choice
+    def direct_utilisation(self, lat, lon, times, psi, speeds) -> np.ndarray:
+        """Utilisation (point, speed) [-] by the re-check's direct kernel path (:mod:`._recheck`)."""
+        from ._recheck import direct_utilisation
 
-    @property
-    def max_speed(self) -> float:
-        """The largest speed of the set [m/s] (the A* heuristic's)."""
-        return float(self.speeds[0])
-
-    def forecast_end(self) -> float:
-        """End of the forecast [s from epoch]."""
-        return float(self._t[-1])
+        return direct_utilisation(self, lat, lon, times, psi, speeds)

@@ -10,6 +10,7 @@ import numpy as np
 from ..analysis._fields import Checker
 from ..analysis._fields import Field as F
 from ..analysis._load import read_toml
+from ..conventions import NAUTICAL_MILE
 from ..errors import AnalysisFileError, SeakeepError
 from ..voyage._file import _time
 from ._optimise import check_coverage
@@ -55,6 +56,11 @@ STORM = {
 FORECAST = {
     "file": F("path", help="ERA5 / CMEMS / WW3 netCDF file, relative to the route file"),
     "aliases": F("params", default={}, help="extra {file_name = canonical_name} entries"),
+    "spectra": F("path", help="a 2-D spectral forecast instead (WW3 / ERA5 d2fd / … as read_spectra reads), "
+                              "relative to the route file"),
+    "spectra_format": F("string", help="the spectral forecast's format when it cannot be guessed (ww3, era5, …)"),
+    "max_site_distance_nm": F("number", default=60.0, **POSITIVE,
+                              help="spectral point records: farthest a leg may be from its nearest site"),
     "storm": F("table", schema=STORM, help="generate a synthetic storm forecast instead (tests, examples)"),
 }
 IMO = {
@@ -96,6 +102,7 @@ class RouteFile:
     speeds: np.ndarray  # m/s, fastest first
     forecast: object
     graph: dict
+    max_site_distance: float  # m, spectral point records
     max_wait: float  # s
     wait_step: float  # s
     safety_margin: float
@@ -114,9 +121,13 @@ def _forecast(checker: Checker, table: dict):
     from ..metocean import canonicalise, open_metocean
     from ._storm import storm_forecast
 
-    if (table["file"] is None) == (table["storm"] is None):
-        raise checker.fail("forecast", sorted(k for k, v in table.items() if v not in (None, {})),
-                           "exactly one of 'file' or [forecast.storm]")
+    given = [k for k in ("file", "spectra", "storm") if table[k] is not None]
+    if len(given) != 1:
+        raise checker.fail("forecast", sorted(given), "exactly one of 'file', 'spectra' or [forecast.storm]")
+    if table["spectra"] is not None:
+        return _spectra(checker, table["spectra"], table["spectra_format"])
+    if table["spectra_format"] is not None:
+        raise checker.fail("forecast.spectra_format", table["spectra_format"], "only with forecast.spectra")
     if table["file"] is not None:
         try:
             return open_metocean(table["file"], aliases=table["aliases"] or None)
@@ -140,6 +151,22 @@ def _forecast(checker: Checker, table: dict):
     except SeakeepError as exc:
         raise AnalysisFileError(f"{checker.file}: [forecast.storm]: {exc}") from None
     return canonicalise(raw, source="synthetic storm forecast")
+
+
+def _spectra(checker: Checker, path, fmt):
+    """The spectral forecast, read with read_spectra; it must hold efth over time, freq and dir."""
+    from ..metocean import is_spectral
+    from ..waves import read_spectra
+
+    try:
+        spectra = read_spectra(path, format=fmt)
+    except SeakeepError as exc:
+        raise AnalysisFileError(f"{checker.file}: key 'forecast.spectra': {exc}") from None
+    if not is_spectral(spectra) or "time" not in spectra["efth"].dims:
+        dims = spectra["efth"].dims if "efth" in spectra else sorted(map(str, spectra.data_vars))
+        raise checker.fail("forecast.spectra", str(path), f"a spectral record with efth over (time, …, freq, dir); "
+                                                          f"got {dims}")
+    return spectra
 
 
 def _speeds(checker: Checker, s: dict) -> np.ndarray:
@@ -181,8 +208,10 @@ def load_route(path) -> RouteFile:
     waits = doc["waits"] or checker.table({}, WAITS, "waits")
     output = doc["output"] or checker.table({}, OUTPUT, "output")
     forecast = _forecast(checker, doc["forecast"])
+    max_site = doc["forecast"]["max_site_distance_nm"] * NAUTICAL_MILE
     try:  # before any motions are solved: the start, end and departure inside the forecast
-        check_coverage(forecast, {"route.start": r["start"], "route.end": r["end"]}, departure)
+        check_coverage(forecast, {"route.start": r["start"], "route.end": r["end"]}, departure,
+                       max_site_distance=max_site)
     except SeakeepError as exc:
         raise AnalysisFileError(f"{path}: {exc}") from None
     if graph["land"]:
@@ -194,6 +223,6 @@ def load_route(path) -> RouteFile:
     return RouteFile(file=path, title=doc["title"], name=r["name"], analysis=analysis,
                      start=tuple(float(v) for v in r["start"]), end=tuple(float(v) for v in r["end"]),
                      departure=departure, speeds=_speeds(checker, doc["speeds"]),
-                     forecast=forecast, graph=graph, max_wait=waits["max_h"] * 3600.0,
+                     forecast=forecast, graph=graph, max_site_distance=max_site, max_wait=waits["max_h"] * 3600.0,
                      wait_step=waits["step_h"] * 3600.0, safety_margin=float(doc["safety_margin"]), imo=doc["imo"],
                      output=output)

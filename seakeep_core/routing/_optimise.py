@@ -27,9 +27,13 @@ from ..conventions import (
     wave_from_deg_true,
 )
 from ..errors import InputError
+from ..metocean import is_spectral
 from ._edges import EdgeModel, Segments
-from ._recheck import RECHECK_TOLERANCE, recheck_legs
+from ._recheck import recheck_legs
+from ._spectral import SpectralEdgeModel
 
+#: the ``governing`` of a leg whose faster speeds meet every criterion but lie in an IMO MSC.1/Circ.1228 zone
+IMO_GOVERNING = "imo_circ1228"
 #: default number of speeds of the set and lowest speed as a fraction of the service speed
 N_SPEEDS, MIN_SPEED_FRACTION = 5, 0.4
 
@@ -68,8 +72,12 @@ def _speeds(speeds, speeds_kn) -> np.ndarray:
     return arr
 
 
-def check_coverage(forecast, points, departure) -> None:
-    """Start and end inside the forecast's grid, the departure inside its record."""
+def check_coverage(forecast, points, departure, *, max_site_distance: float = 60 * NAUTICAL_MILE) -> None:
+    """Start and end inside the forecast's grid (a spectral point record: within ``max_site_distance`` [m] of a
+    site), the departure inside its record."""
+    if is_spectral(forecast):
+        _check_spectral_coverage(forecast, points, departure, max_site_distance)
+        return
     lat, lon = forecast["lat"].values.astype(float), forecast["lon"].values.astype(float)
     half_lat = np.abs(np.diff(lat)).max() / 2 if lat.size > 1 else 0.5
     half_lon = np.abs(np.diff(lon)).max() / 2 if lon.size > 1 else 0.5
@@ -82,6 +90,29 @@ def check_coverage(forecast, points, departure) -> None:
     t = forecast["time"].values.astype("datetime64[s]")
     if not (t[0] <= departure < t[-1]):
         raise InputError(f"departure {departure} is outside the forecast's record {t[0]} … {t[-1]}")
+
+
+def _check_spectral_coverage(spectra, points, departure, max_site_distance: float) -> None:
+    from ..metocean._spectra import _LAT_NAMES, _LON_NAMES, _coordinate, spectra_points
+
+    if "time" not in spectra["efth"].dims:
+        raise InputError(f"the spectral forecast's 'efth' has no 'time' dim (dims {spectra['efth'].dims})")
+    point_dims = [d for d in spectra["efth"].dims if d not in ("time", "freq", "dir")]
+    for name, (la, lo) in points.items():
+        if point_dims == ["site"]:
+            try:
+                spectra_points(spectra, [la], [lo], max_site_distance=max_site_distance)
+            except InputError as exc:
+                raise InputError(f"{name}: {exc}") from None
+        else:
+            grid = {d: np.asarray(spectra[_coordinate(spectra, names, d)].values, dtype=float)
+                    for d, names in (("latitude", _LAT_NAMES), ("longitude", _LON_NAMES))}
+            fake = xr.Dataset({"lat": ("lat", grid["latitude"]), "lon": ("lon", grid["longitude"]),
+                               "time": ("time", spectra["time"].values)})
+            check_coverage(fake, {name: (la, lo)}, departure)
+    t = spectra["time"].values.astype("datetime64[s]")
+    if not (t[0] <= departure < t[-1]):
+        raise InputError(f"departure {departure} is outside the spectral forecast's record {t[0]} … {t[-1]}")
 
 
 def great_circle_segments(start, end, spacing: float) -> tuple[Segments, object, dict]:
@@ -106,7 +137,8 @@ def optimise(start, end, departure, forecast: xr.Dataset, transfers, pack, *, sp
              corridor_width_nm: float = 200.0, spacing_nm: float = 10.0, stencil: int = 32,
              max_wait: float = 0.0, wait_step: float | None = None, safety_margin: float = 0.0, imo=None,
              land=True, exclusions=(), sea_models: dict | None = None, heading_step: float = np.deg2rad(2.5),
-             recheck: bool = True, progress: Callable[[str, int, int], None] | None = None) -> xr.Dataset:
+             max_site_distance_nm: float = 60.0, recheck: bool = True,
+             progress: Callable[[str, int, int], None] | None = None) -> xr.Dataset:
     """The earliest-arrival route from ``start`` to ``end`` keeping every criterion on every leg.
 
     Parameters
@@ -116,7 +148,10 @@ def optimise(start, end, departure, forecast: xr.Dataset, transfers, pack, *, sp
     departure : datetime64 or str
         Departure time (UTC), inside the forecast's record.
     forecast : xarray.Dataset
-        Canonical met-ocean dataset (:func:`~seakeep_core.metocean.open_metocean`) on (time, lat, lon).
+        Canonical met-ocean dataset (:func:`~seakeep_core.metocean.open_metocean`) on (time, lat, lon): the
+        parametric :class:`EdgeModel`; or a spectral record (``efth`` over time, sites or a grid, ``freq``, ``dir``,
+        as :func:`~seakeep_core.waves.read_spectra` reads WW3, ERA5 ``d2fd``…): the
+        :class:`SpectralEdgeModel` on the full 2-D spectra (``sea_models`` and ``heading_step`` do not apply).
     transfers : sequence of xarray.DataArray
         Response transfer functions per unit wave amplitude at every speed of the set.
     pack : CriteriaPack or sequence of Criterion
@@ -136,6 +171,8 @@ def optimise(start, end, departure, forecast: xr.Dataset, transfers, pack, *, sp
         Land mask (True: the global mask; a LandMask; False: none) and exclusion polygons [(lat, lon), …].
     sea_models : dict, optional
         :class:`~seakeep_core.voyage.SeaModel` per partition.
+    max_site_distance_nm : float
+        Spectral point records: the farthest a segment midpoint may be from its nearest site [nm].
     recheck : bool
         Re-check every leg with the direct kernel path (``recheck_*`` variables).
     progress : callable, optional
@@ -165,15 +202,20 @@ def optimise(start, end, departure, forecast: xr.Dataset, transfers, pack, *, sp
     if not (np.isfinite(safety_margin) and 0 <= safety_margin < 1):
         raise InputError(f"safety_margin must be in [0, 1), got {safety_margin!r}")
     speed_values = _speeds(speeds, speeds_kn)
-    check_coverage(forecast, {"start": start, "end": end}, departure)
+    max_site = float(max_site_distance_nm) * NAUTICAL_MILE
+    check_coverage(forecast, {"start": start, "end": end}, departure, max_site_distance=max_site)
     report("graph", 0, 1)
     graph = corridor_graph(start, end, spacing_nm=spacing_nm, width_nm=corridor_width_nm, stencil=stencil,
                            land=land, exclusions=exclusions)
     report("graph", 1, 1)
     gc, gc_route, gc_ends = great_circle_segments(start, end, spacing_nm * NAUTICAL_MILE)
     report("edge model", 0, 1)
-    model = EdgeModel(Segments.of(graph) + gc, forecast, transfers, pack, speeds=speed_values, epoch=departure,
-                      limit=1.0 - safety_margin, sea_models=sea_models, imo=imo, heading_step=heading_step)
+    if is_spectral(forecast):
+        model = SpectralEdgeModel(Segments.of(graph) + gc, forecast, transfers, pack, speeds=speed_values,
+                                  epoch=departure, limit=1.0 - safety_margin, imo=imo, max_site_distance=max_site)
+    else:
+        model = EdgeModel(Segments.of(graph) + gc, forecast, transfers, pack, speeds=speed_values, epoch=departure,
+                          limit=1.0 - safety_margin, sea_models=sea_models, imo=imo, heading_step=heading_step)
     report("edge model", 1, 1)
     horizon = model.forecast_end()
     try:
@@ -205,12 +247,15 @@ def _legs(graph, found, model, departure) -> dict:
     psi = graph.heading[edges]
     to_time = lambda s: departure + np.round(np.asarray(s, dtype=float)).astype("timedelta64[s]")  # noqa: E731
     keys = np.asarray([c.key for c in model.criteria], dtype=str)
+    faster = np.arange(model.speeds.size)[None, :] < d.choice[:, None]
+    imo_limited = np.any(faster & d.imo & (d.utilisation <= model.limit), axis=1)
+    governing = np.where(imo_limited, IMO_GOVERNING, keys[d.governing[k, d.choice]])
     return {"lat_start": graph.lat[tail], "lon_start": graph.lon[tail], "lat_end": graph.lat[head],
             "lon_end": graph.lon[head], "depart": to_time(found.depart), "arrive": to_time(found.arrive),
             "wait_h": np.asarray(found.wait, dtype=float) / 3600.0,
             "speed_kn": ms_to_knots(model.speeds[d.choice]), "course_deg": course_deg_true(psi),
             "distance_nm": graph.length[edges] / NAUTICAL_MILE, "utilisation": d.utilisation[k, d.choice],
-            "governing": keys[d.governing[k, d.choice]], "hs": d.hs, "tp": d.tp,
+            "governing": governing, "imo_limited": imo_limited, "hs": d.hs, "tp": d.tp,
             "wave_dir_deg": wave_from_deg_true(d.direction),
             "_mid_lat": graph.mid_lat[edges], "_mid_lon": graph.mid_lon[edges], "_psi": psi,
             "_choice": np.asarray(found.choice, dtype=int)}
@@ -221,7 +266,7 @@ def _great_circle(model, offset: int, gc: Segments, departure) -> dict:
     ids = offset + np.arange(gc.size)
     t = np.concatenate([[0.0], np.cumsum(gc.length / model.speeds[0])])
     d = model.detail(ids, t[:-1])
-    _, inside = model.sea(ids, t[:-1])
+    inside = model.inside(t[:-1])
     u = np.where(inside, d.utilisation[:, 0], np.nan)
     keys = np.asarray([c.key for c in model.criteria], dtype=str)
     violated = ~(u <= model.limit) | d.imo[:, 0]
@@ -238,8 +283,10 @@ def _dataset(legs, great, model, found, graph, gc_route, departure, safety_margi
              "arrive": (None, "arrival at the leg's end (UTC)"), "wait_h": ("h", "wait before the leg"),
              "speed_kn": ("kn", "speed through the water"), "course_deg": ("deg", "true course, clockwise from North"),
              "distance_nm": ("nmi", "leg length (geodesic)"),
-             "utilisation": ("1", "largest utilisation over the criteria at the leg's speed (unit-Hs tables)"),
-             "governing": (None, "governing criterion"), "hs": ("m", "total significant wave height met"),
+             "utilisation": ("1", "largest utilisation over the criteria at the leg's speed (edge model)"),
+             "governing": (None, f"governing criterion ({IMO_GOVERNING}: an IMO zone closes the faster speeds)"),
+             "imo_limited": (None, "a faster speed meets every criterion but lies in an IMO MSC.1/Circ.1228 zone"),
+             "hs": ("m", "total significant wave height met"),
              "tp": ("s", "peak period of the most energetic partition met"),
              "wave_dir_deg": ("deg", "true direction the most energetic partition comes from"),
              "recheck_utilisation": ("1", "utilisation at the leg's speed by the direct kernel path"),
@@ -265,11 +312,12 @@ def _dataset(legs, great, model, found, graph, gc_route, departure, safety_margi
     u = np.asarray(legs["utilisation"])
     attrs = {"departure": str(departure), "arrival": str(legs["arrive"][-1]), "duration_h": duration_h,
              "distance_nm": float(np.sum(legs["distance_nm"])), "total_wait_h": found.total_wait / 3600.0,
-             "max_utilisation": float(u.max()), "nodes_expanded": int(found.expanded),
+             "max_utilisation": float(u.max()), "imo_limited_legs": int(np.sum(legs["imo_limited"])),
+             "nodes_expanded": int(found.expanded),
              "graph_nodes": int(graph.n_nodes), "graph_edges": int(graph.n_edges),
              "speeds_kn": ", ".join(f"{s:.2f}" for s in ms_to_knots(model.speeds)),
              "utilisation_limit": model.limit, "safety_margin": float(safety_margin),
-             "recheck_tolerance": RECHECK_TOLERANCE,
+             "recheck_tolerance": model.recheck_tolerance, "edge_model": model.kind,
              "gc_distance_nm": gc_route.distance / NAUTICAL_MILE, "gc_duration_h": gc_h,
              "gc_max_utilisation": float(np.nanmax(great["gc_utilisation"])) if np.any(
                  np.isfinite(great["gc_utilisation"])) else float("nan"),

@@ -35,20 +35,43 @@ def _position_at(result, when):
     return lat[k] + f * (lat[k + 1] - lat[k]), lon[k] + f * (lon[k + 1] - lon[k])
 
 
+def _hs_fields(forecast, times, la0, la1, lo0, lo1):
+    """(lon, lat, Hs per panel time, gridded) of the forecast in the box; a spectral record gives Hs = 4√m0 of
+    its spectra (:func:`~seakeep_core.metocean.mean_hs` of the record interpolated at each time), at its sites
+    (``gridded`` False: points) or cells."""
+    from ..metocean import is_spectral, mean_hs
+
+    stamps = times.astype("datetime64[ns]")
+    if not is_spectral(forecast):
+        box = forecast.sel(lat=slice(la0, la1), lon=slice(lo0, lo1))
+        return box["lon"].values, box["lat"].values, box["hs"].interp(time=stamps).values, True
+    from ..metocean._spectra import _LAT_NAMES, _LON_NAMES, _coordinate, _site_positions
+
+    lat_name, lon_name = _coordinate(forecast, _LAT_NAMES, "latitude"), _coordinate(forecast, _LON_NAMES, "longitude")
+    record = forecast["time"].values
+    stamps = np.clip(stamps, record[0], record[-1])
+    at = [mean_hs(forecast[["efth"]].interp(time=[t])) for t in stamps]
+    if "site" in forecast["efth"].dims:
+        hs = np.stack([h.transpose("site").values for h in at])
+        return _site_positions(forecast, lon_name), _site_positions(forecast, lat_name), hs, False
+    hs = np.stack([h.transpose(lat_name, lon_name).values for h in at])
+    return forecast[lon_name].values.astype(float), forecast[lat_name].values.astype(float), hs, True
+
+
 def plot_route_map(result, forecast, path, *, land=None, panels: int = 4, tick_hours: float = 6.0) -> Path:
     """Small multiples: the route (red) and the great circle (dashed) over the forecast's total Hs at
     ``panels`` times from departure to arrival, the ship's position at each, land filled from ``land``
-    (a LandMask), time ticks every ``tick_hours`` [h] along the route. PNG; axes latitude/longitude [deg]."""
+    (a LandMask), time ticks every ``tick_hours`` [h] along the route. A spectral forecast draws Hs = 4√m0 of its
+    spectra, at its sites (dots) or cells. PNG; axes latitude/longitude [deg]."""
     plt = _pyplot()
     lat, lon, t = _track(result)
     gc_lat, gc_lon = result["gc_lat"].values, result["gc_lon"].values
     pad = 1.0
     la0, la1 = min(lat.min(), gc_lat.min()) - pad, max(lat.max(), gc_lat.max()) + pad
     lo0, lo1 = min(lon.min(), gc_lon.min()) - pad, max(lon.max(), gc_lon.max()) + pad
-    box = forecast.sel(lat=slice(la0, la1), lon=slice(lo0, lo1))
     grid = land_grid(land.is_land, (la0, la1), (lo0, lo1)) if land else None
     times = t[0] + (t[-1] - t[0]) * np.linspace(0.0, 1.0, panels)
-    hs_all = box["hs"].interp(time=times.astype("datetime64[ns]")).values
+    field_lon, field_lat, hs_all, gridded = _hs_fields(forecast, times, la0, la1, lo0, lo1)
     vmax = float(np.nanmax(hs_all))
     aspect = 1.0 / np.cos(np.deg2rad(0.5 * (la0 + la1)))
     ratio = (la1 - la0) * aspect / (lo1 - lo0)  # panel height / width
@@ -65,8 +88,12 @@ def plot_route_map(result, forecast, path, *, land=None, panels: int = 4, tick_h
         if k >= panels:
             ax.set_visible(False)
             continue
-        mesh = ax.pcolormesh(box["lon"].values, box["lat"].values, hs_all[k], shading="nearest", cmap="viridis",
-                             vmin=0.0, vmax=vmax)
+        if gridded:
+            mesh = ax.pcolormesh(field_lon, field_lat, hs_all[k], shading="nearest", cmap="viridis", vmin=0.0,
+                                 vmax=vmax)
+        else:
+            mesh = ax.scatter(field_lon, field_lat, c=hs_all[k], s=140, cmap="viridis", vmin=0.0, vmax=vmax,
+                              edgecolors="k", linewidths=0.6, zorder=3, label="spectral sites")
         draw_land(ax, grid)
         ax.plot(gc_lon, gc_lat, "--", color="white", lw=1.4, label="great circle", zorder=4)
         ax.plot(lon, lat, "-", color="tab:red", lw=2.0, label="optimised route", zorder=5)

@@ -1,12 +1,15 @@
 """Independent re-check of a route's legs with the direct path (issue 13 §5).
 
-Every leg is re-evaluated WITHOUT the unit-Hs tables: the sea state at the leg's midpoint and departure time is
-read with :func:`~seakeep_core.metocean.along_track` (nearest cell, linear in time), built with
-``SeaState.from_components`` from the same parametric partitions and spreading, handed to
-``response_moments`` at the leg's ship heading and each speed, and every criterion evaluated on those moments.
-A leg passes when its utilisation at the chosen speed is ≤ the limit within ``tolerance`` (the tables'
-interpolation error, docs/routing.md) and the next faster speed of the set is infeasible (utilisation above the
-limit within the tolerance, or closed by an IMO zone) unless the chosen speed is already the fastest.
+Each edge model gives its direct path (``model.direct_utilisation``); for the parametric
+:class:`~seakeep_core.routing.EdgeModel` it is :func:`direct_utilisation` here: every leg is re-evaluated
+WITHOUT the unit-Hs tables: the sea state at the leg's midpoint and departure time is read with
+:func:`~seakeep_core.metocean.along_track` (nearest cell, linear in time), built with ``SeaState.from_components``
+from the same parametric partitions and spreading, handed to ``response_moments`` at the leg's ship heading and
+each speed, and every criterion evaluated on those moments. (:class:`~seakeep_core.routing.SpectralEdgeModel`
+re-reads the 2-D spectrum at the leg's time instead.) A leg passes when its utilisation at the chosen speed is
+≤ the limit within ``tolerance`` (the model's ``recheck_tolerance``: the tables' interpolation error,
+docs/routing.md) and the next faster speed of the set is infeasible (utilisation above the limit within the
+tolerance, or closed by an IMO zone) unless the chosen speed is already the fastest.
 """
 
 from __future__ import annotations
@@ -62,15 +65,17 @@ def direct_utilisation(model, lat, lon, times, psi, speeds, *, direction_step_de
     return out
 
 
-def recheck_legs(model, lat, lon, times, psi, choice, *, tolerance: float = RECHECK_TOLERANCE) -> dict:
+def recheck_legs(model, lat, lon, times, psi, choice, *, tolerance: float | None = None) -> dict:
     """Re-check legs (module docstring): direct utilisation at the chosen and the next faster speed.
 
-    ``choice`` is the index of each leg's speed in ``model.speeds`` (0 = fastest). Returns
+    ``choice`` is the index of each leg's speed in ``model.speeds`` (0 = fastest); ``tolerance`` [-] defaults to
+    the model's ``recheck_tolerance``. Returns
     ``recheck_utilisation`` (leg) [-], ``recheck_faster_utilisation`` (leg) [-] (NaN at the fastest speed) and
     ``recheck_ok`` (leg) bool.
     """
+    tolerance = model.recheck_tolerance if tolerance is None else float(tolerance)
     choice = np.asarray(choice, dtype=int)
-    u = direct_utilisation(model, lat, lon, times, psi, model.speeds)
+    u = model.direct_utilisation(lat, lon, times, psi, model.speeds)
     legs = np.arange(choice.size)
     chosen = u[legs, choice]
     faster = np.where(choice > 0, u[legs, np.maximum(choice - 1, 0)], np.nan)

@@ -8,6 +8,8 @@ import numpy as np
 
 from .._outdir import output_directory, relative_path
 from ..analysis._output import write_csv
+from ..conventions import NAUTICAL_MILE
+from ._optimise import IMO_GOVERNING
 
 
 def solve_route(rf, *, progress=None):
@@ -38,7 +40,7 @@ def solve_route(rf, *, progress=None):
                       corridor_width_nm=g["corridor_width_nm"], spacing_nm=g["spacing_nm"], stencil=g["stencil"],
                       max_wait=rf.max_wait, wait_step=rf.wait_step if rf.max_wait > 0 else None,
                       safety_margin=rf.safety_margin, imo=imo, land=land, exclusions=g["exclusions"],
-                      progress=report)
+                      max_site_distance_nm=rf.max_site_distance / NAUTICAL_MILE, progress=report)
     result.attrs["route"] = rf.name
     return result, (land or None)
 
@@ -102,12 +104,17 @@ def write_summary(result, out: Path, title: str) -> Path:
              f"| legs crossing land | 0 | {a['gc_legs_on_land']} of {a['gc_legs']} |",
              "", f"speed set [kn]: {a['speeds_kn']}; speeds sailed {speeds.min():.1f}–{speeds.max():.1f} kn; "
              f"total wait {a['total_wait_h']:.1f} h; criteria: {a['criteria']}",
-             f"graph: {a['graph_nodes']} nodes, {a['graph_edges']} edges; {a['nodes_expanded']} nodes expanded"]
+             f"graph: {a['graph_nodes']} nodes, {a['graph_edges']} edges; {a['nodes_expanded']} nodes expanded; "
+             f"edge model on the {a.get('edge_model', 'partitions')}"]
+    if a.get("imo_limited_legs", 0):
+        lines.append(f"IMO MSC.1/Circ.1228 zones close the faster speeds on {a['imo_limited_legs']} of "
+                     f"{result.sizes['leg']} legs (governing '{IMO_GOVERNING}')")
     if not a.get("gc_within_forecast", 1):
         lines.append("note: the great circle at service speed runs beyond the forecast; those legs are not evaluated")
     if "recheck_ok" in result:
         ok = result["recheck_ok"].values
-        lines += ["", f"## Re-check (direct kernel path, tolerance {100 * a['recheck_tolerance']:.0f} %)", "",
+        lines += ["", f"## Re-check (direct kernel path on the {a.get('edge_model', 'partitions')}, tolerance "
+                  f"{100 * a['recheck_tolerance']:.2g} %)", "",
                   f"{int(ok.sum())} of {ok.size} legs pass: utilisation ≤ limit at the speed sailed and the next "
                   f"faster speed infeasible.", "",
                   "| leg | depart (UTC) | speed [kn] | utilisation (tables) | utilisation (direct) | "
