@@ -241,7 +241,7 @@ def optimise(start, end, departure, forecast: xr.Dataset, transfers, pack, *, sp
 
 def _legs(graph, found, model, departure) -> dict:
     edges = np.asarray(found.edges, dtype=np.int64)
-    d = model.detail(edges, np.asarray(found.depart, dtype=float))
+    d = model.detail(edges, np.round(np.asarray(found.depart, dtype=float)))  # at the reported (whole-second) times
     k = np.arange(edges.size)
     tail, head = graph.tail[edges], graph.indices[edges]
     psi = graph.heading[edges]

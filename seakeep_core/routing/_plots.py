@@ -73,6 +73,8 @@ def plot_route_map(result, forecast, path, *, land=None, panels: int = 4, tick_h
     times = t[0] + (t[-1] - t[0]) * np.linspace(0.0, 1.0, panels)
     field_lon, field_lat, hs_all, gridded = _hs_fields(forecast, times, la0, la1, lo0, lo1)
     vmax = float(np.nanmax(hs_all))
+    # sites: a scale spanning the values met (a few sites of similar Hs would all look alike from 0)
+    vmin = 0.0 if gridded else max(0.0, float(np.nanmin(hs_all)) - 0.1 * max(vmax - float(np.nanmin(hs_all)), 0.5))
     aspect = 1.0 / np.cos(np.deg2rad(0.5 * (la0 + la1)))
     ratio = (la1 - la0) * aspect / (lo1 - lo0)  # panel height / width
     cols = panels if ratio > 1.2 else min(panels, 2)
@@ -89,11 +91,16 @@ def plot_route_map(result, forecast, path, *, land=None, panels: int = 4, tick_h
             ax.set_visible(False)
             continue
         if gridded:
-            mesh = ax.pcolormesh(field_lon, field_lat, hs_all[k], shading="nearest", cmap="viridis", vmin=0.0,
+            mesh = ax.pcolormesh(field_lon, field_lat, hs_all[k], shading="nearest", cmap="viridis", vmin=vmin,
                                  vmax=vmax)
         else:
-            mesh = ax.scatter(field_lon, field_lat, c=hs_all[k], s=140, cmap="viridis", vmin=0.0, vmax=vmax,
+            ax.set_facecolor("0.8")
+            mesh = ax.scatter(field_lon, field_lat, c=hs_all[k], s=140, cmap="viridis", vmin=vmin, vmax=vmax,
                               edgecolors="k", linewidths=0.6, zorder=3, label="spectral sites")
+            if field_lon.size <= 30:
+                for x, y, h in zip(field_lon, field_lat, hs_all[k], strict=True):
+                    ax.annotate(f"{h:.2f} m", (x, y), xytext=(7, 5), textcoords="offset points", fontsize=7,
+                                zorder=7)
         draw_land(ax, grid)
         ax.plot(gc_lon, gc_lat, "--", color="white", lw=1.4, label="great circle", zorder=4)
         ax.plot(lon, lat, "-", color="tab:red", lw=2.0, label="optimised route", zorder=5)
