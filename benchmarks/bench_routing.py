@@ -1,6 +1,6 @@
 """Benchmark of the routing search ``seakeep_core.routing.earliest_arrival`` (run on demand, not in CI).
 
-    python benchmarks/bench_routing.py [--repeat 3] [--spacing-nm 10] [--width-nm 840]
+    python benchmarks/bench_routing.py [--repeat 3] [--spacing-nm 10] [--width-nm 840] [--edge-model spectral]
 
 Case (issue 13): a North-Atlantic corridor from off Ushant to off New York (≈ 2 700 nm; 10 nm grid, 840 nm wide:
 > 20 000 nodes), 32 directions, a synthetic 10-day 3-hourly forecast on a 1° grid (a moving storm over a 2–3 m
@@ -20,6 +20,10 @@ edge-model calls of A* (one node per call), the batched search (``batch=True``: 
 shortest edge time expanded in one call, pruned by the heuristic once the end is labelled) and, in the same run,
 plain Dijkstra (``heuristic=False``), with the ratio to Dijkstra and the share of the time spent in the edge
 model. Goal: < 5 s per route on this 2-core machine.
+
+``--edge-model spectral``: the same storm discretised into 2-D spectra (36 frequencies × 24 directions on a 2° grid,
+:func:`storm_spectra`) through :class:`~seakeep_core.routing.SpectralEdgeModel`, against the parametric model in
+the same run: model build and batched search per route, and their ratios. Goal: build + search < 15 s.
 """
 
 from __future__ import annotations
@@ -136,10 +140,50 @@ class TableModel:
         return travel, choice
 
 
-class RealModel:
-    """The seakeeping edge model of ``optimise`` on the benchmark's corridor, counting calls and time."""
+def storm_spectra(fc, step_deg=2.0, n_freq=36, n_dir=24):
+    """The storm forecast's partitions discretised into a 2-D spectral record on a ``step_deg`` grid.
 
-    def __init__(self, graph):
+    Wind sea: JONSWAP γ 3.3, cos-2s s = 10 (the parametric model's); swell: JONSWAP γ 5 spread cos-2s s = 25 (a
+    long-crested swell has no 2-D density); ``n_freq`` log-spaced frequencies 0.035–0.5 Hz × ``n_dir`` directions,
+    ``efth`` [m²/Hz/deg] over (time, lat, lon, freq, dir), nautical coming-from.
+    """
+    import xarray as xr
+
+    from seakeep_core.factories import spectrum, spreading
+    from seakeep_core.voyage._simulate import _partitions
+    from seakeep_core.voyage._table import period_ratio
+    from seakeep_core.waves import _grid
+    from seakeep_core.waves._wavespectra import theta_to_nautical_from
+
+    every = round(step_deg / float(fc["lat"][1] - fc["lat"][0]))
+    fc = fc.isel(lat=slice(None, None, every), lon=slice(None, None, every))
+    models = {"wind": ({"gamma": 3.3}, spreading("cos2s", s=10.0)),
+              "swell": ({"gamma": 5.0}, spreading("cos2s", s=25.0))}
+    freq = np.geomspace(0.035, 0.5, n_freq)
+    omega, theta = 2 * np.pi * freq, np.arange(n_dir) * (2 * np.pi / n_dir)
+    shape = (fc.sizes["time"], fc.sizes["lat"], fc.sizes["lon"])
+    density = np.zeros((int(np.prod(shape)), n_freq, n_dir))
+    for part, hs_name, period_name, dir_name in _partitions(fc):
+        params, spread = models[part]
+        factory = lambda hs, tp, p=params: spectrum("jonswap", hs=hs, tp=tp, **p)  # noqa: E731
+        hs = fc[hs_name].values.astype(float).ravel()
+        tp = fc[period_name].values.astype(float).ravel() / period_ratio(factory, period_name.partition("_")[0])
+        d = _grid.spreading_weights(spread, theta, fc[dir_name].values.astype(float).ravel())
+        density += factory(hs, tp).density(omega).reshape(hs.size, n_freq)[:, :, None] * d[:, None, :] / (
+            2 * np.pi / n_dir)
+    efth = density.reshape(*shape, n_freq, n_dir) * 2 * np.pi * np.pi / 180.0
+    return xr.Dataset({"efth": (("time", "lat", "lon", "freq", "dir"), efth)},
+                      coords={"time": fc["time"].values, "lat": fc["lat"].values, "lon": fc["lon"].values,
+                              "freq": freq, "dir": theta_to_nautical_from(theta)})
+
+
+class RealModel:
+    """The seakeeping edge model of ``optimise`` on the benchmark's corridor, counting calls and time.
+
+    ``spectral=True``: :class:`~seakeep_core.routing.SpectralEdgeModel` on :func:`storm_spectra` of the same storm.
+    """
+
+    def __init__(self, graph, spectral: bool = False):
         import warnings
 
         from bench_routing_edges import _pack, _transfers
@@ -156,8 +200,21 @@ class RealModel:
         fc = canonicalise(storm_forecast(np.arange(30.0, 60.01, 0.5), np.arange(-80.0, 0.01, 0.5), time_axis,
                                          track=[("2001-01-01", 44.0, -60.0), ("2001-01-10", 50.0, -15.0)]),
                           source="synthetic storm")
-        self.model = EdgeModel(Segments.of(graph), fc, transfers, pack, speeds=self.speeds, epoch=time_axis[0])
-        self.n_times, self.n_cells = time_axis.size, fc.sizes["lat"] * fc.sizes["lon"]
+        if spectral:
+            from seakeep_core.routing import SpectralEdgeModel
+
+            spectra = storm_spectra(fc)
+            t0 = time.perf_counter()
+            self.model = SpectralEdgeModel(Segments.of(graph), spectra, transfers, pack, speeds=self.speeds,
+                                           epoch=time_axis[0])
+            self.n_cells = spectra.sizes["lat"] * spectra.sizes["lon"]
+            self.spectra_shape = (spectra.sizes["freq"], spectra.sizes["dir"])
+        else:
+            t0 = time.perf_counter()
+            self.model = EdgeModel(Segments.of(graph), fc, transfers, pack, speeds=self.speeds, epoch=time_axis[0])
+            self.n_cells = fc.sizes["lat"] * fc.sizes["lon"]
+        self.build = time.perf_counter() - t0
+        self.n_times = time_axis.size
         self.calls, self.seconds = 0, 0.0
 
     def __call__(self, edges, t_depart):
@@ -183,7 +240,8 @@ def main() -> None:
     p.add_argument("--spacing-nm", type=float, default=10.0)
     p.add_argument("--width-nm", type=float, default=840.0)
     p.add_argument("--stencil", type=int, default=32)
-    p.add_argument("--edge-model", choices=("real", "synthetic"), default="real")
+    p.add_argument("--edge-model", choices=("real", "synthetic", "spectral"), default="real",
+                   help="spectral: the 2-D spectral edge model against the parametric one in the same run")
     args = p.parse_args()
     t0 = time.perf_counter()
     LandMask().is_land(0.0, 0.0)  # loads the raster (once per process)
@@ -191,6 +249,9 @@ def main() -> None:
     t0 = time.perf_counter()
     graph = corridor_graph(START, END, spacing_nm=args.spacing_nm, width_nm=args.width_nm, stencil=args.stencil)
     t_graph = time.perf_counter() - t0
+    if args.edge_model == "spectral":
+        spectral_against_parametric(graph, args.repeat)
+        return
     t0 = time.perf_counter()
     model = RealModel(graph) if args.edge_model == "real" else TableModel(graph, forecast(), unit_table())
     t_model = time.perf_counter() - t0
@@ -226,6 +287,27 @@ def main() -> None:
               f"calls ({model_s / max(t, 1e-9) * 100:.0f} % of the time), {t_dijk / t:.2f}× faster than Dijkstra")
     print(f"goal < 5 s per route; same arrival ({astar.arrival / 3600:.3f} h) in all three; load average "
           f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+
+def spectral_against_parametric(graph, repeat: int) -> None:
+    """Batched search per route with the spectral and the parametric edge model, same storm, same run."""
+    kw = {"wait_step": 3600.0, "max_wait": 3 * 3600.0, "batch": True}
+    rows = {}
+    for name, spectral in (("parametric", False), ("spectral", True)):
+        model = RealModel(graph, spectral=spectral)
+        best, res = _best(lambda m=model: earliest_arrival(graph, 0.0, m, max_speed=m.speeds.max(), **kw), repeat)
+        rows[name] = (model, best, res)
+        extra = (f", {model.spectra_shape[0]} freq × {model.spectra_shape[1]} dir spectra, ψ grid "
+                 f"{np.rad2deg(model.model.psi_step):g}° ({'exact' if model.model.psi_exact else 'interpolated'}), "
+                 f"table {model.model._table.nbytes / 1e6:.0f} MB") if spectral else ""
+        print(f"{name:10s}: model built in {model.build:5.2f} s ({model.n_times} steps × {model.n_cells} cells"
+              f"{extra}); batched search {best:5.2f} s per route, {res.expanded} nodes expanded, arrival "
+              f"{res.arrival / 3600:.2f} h")
+    (pm, pt, pr), (sm, st, sr) = rows["parametric"], rows["spectral"]
+    print(f"spectral / parametric: build {sm.build / pm.build:.2f}×, search {st / pt:.2f}×, build + search "
+          f"{sm.build + st:.1f} s vs {pm.build + pt:.1f} s (goal < 15 s per route); arrivals differ by "
+          f"{100 * (sr.arrival / pr.arrival - 1):+.2f} % (36 × 24 discretisation, spread swell); load average "
+          f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+
 
 if __name__ == "__main__":
     main()

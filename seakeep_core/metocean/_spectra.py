@@ -201,9 +201,11 @@ def spectra_points(spectra: xr.Dataset, lat, lon, *, max_site_distance: float = 
     elif sorted(point_dims) == sorted([lat_name, lon_name]):
         iy = _nearest(np.asarray(spectra[lat_name].values, dtype=float), lat, "latitude")
         ix = _nearest(np.asarray(spectra[lon_name].values, dtype=float), lon, "longitude", periodic=True)
-        used, point = np.unique(np.column_stack([iy, ix]), axis=0, return_inverse=True)
-        series = efth.isel({lat_name: xr.DataArray(used[:, 0], dims="point"),
-                            lon_name: xr.DataArray(used[:, 1], dims="point")})
+        n_lon = spectra.sizes[lon_name]
+        used, point = np.unique(np.asarray(iy, dtype=np.int64).ravel() * n_lon + np.asarray(ix).ravel(),
+                                return_inverse=True)  # cells in (lat, lon) order, as unique rows would be
+        series = efth.isel({lat_name: xr.DataArray(used // n_lon, dims="point"),
+                            lon_name: xr.DataArray(used % n_lon, dims="point")})
     else:
         raise InputError(f"the spectral record's points must be a 'site' dim or {lat_name}/{lon_name} dims; 'efth' "
                          f"has dims {efth.dims}")

@@ -50,7 +50,7 @@ EXACT_TOLERANCE = 1e-9
 #: tests/core/routing/test_spectral.py)
 PSI_GRID_TOLERANCE = 0.01
 #: (record time × point) sea states per block of the tabulation (bounds the temporaries)
-BLOCK = 256
+BLOCK = 4096
 
 
 @attrs.frozen
@@ -137,7 +137,9 @@ class SpectralEdgeModel(EdgeModelBase):
         self._t = (grid - self.epoch).astype(np.int64).astype(float)
         seg = self.segments
         series, self._point = spectra_points(spectra, seg.mid_lat, seg.mid_lon, max_site_distance=max_site_distance)
-        series = series.transpose("time", "point", "freq", "dir").sortby("freq")
+        series = series.transpose("time", "point", "freq", "dir")
+        if np.any(np.diff(series["freq"].values) <= 0):
+            series = series.sortby("freq")
         values = np.asarray(series.values, dtype=float)
         bad = ~np.isfinite(values) | (values < 0)
         if np.any(bad):
@@ -184,9 +186,9 @@ class SpectralEdgeModel(EdgeModelBase):
         flat = variance.reshape(n_t * n_p, n_w, n_d)
         table = np.empty((n_t * n_p, n, n_u * n_r * n_o))
         for a in range(0, flat.shape[0], BLOCK):
-            v_hat = np.fft.fft(flat[a:a + BLOCK], axis=2)[:, :, q].transpose(2, 0, 1)  # (q, s, ω)
-            m_hat = np.matmul(v_hat, k_hat)  # (q, s, c)
-            table[a:a + BLOCK] = np.fft.irfft(m_hat, n=n, axis=0).transpose(1, 0, 2)
+            v_hat = np.ascontiguousarray(np.fft.fft(flat[a:a + BLOCK], axis=2)[:, :, q].transpose(2, 0, 1))  # (q,s,ω)
+            m_hat = np.ascontiguousarray(np.matmul(v_hat, k_hat).transpose(1, 2, 0))  # (s, c, q): BLAS per mode q
+            table[a:a + BLOCK] = np.fft.irfft(m_hat, n=n, axis=2).transpose(0, 2, 1)
         np.maximum(table, 0.0, out=table)  # moments are ≥ 0; the FFT leaves rounding of either sign
         self._table = table.reshape(n_t, n_p, n, n_u * n_r * n_o)
         self._shape = (n_u, n_r, n_o)
