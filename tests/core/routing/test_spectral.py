@@ -204,3 +204,30 @@ def test_bad_spectral_forecasts(ww3):
     gappy = ww3.isel(time=[0, 1, 2, 5, 6])
     with pytest.raises(InputError, match="gap"):
         optimise((19.7, 91.85), (20.05, 92.25), "2014-12-01T06:00", gappy, *args, **kw)
+
+
+def test_edge_model_equals_the_voyage_spectral_path(ww3):
+    """Cross-check with the voyage's spectral path (``voyage.simulate`` on the same WW3 record): segments placed at
+    the samples of a one-leg route (position, course, time) give, per criterion, the voyage's largest utilisation
+    along the leg to rounding (1e-9 relative) for two departures."""
+    from seakeep_core.conventions import heading_from_course_deg
+    from seakeep_core.voyage import Route, simulate
+
+    route = Route([(19.75, 91.9), (20.0, 92.2)], speed_kn=SPEEDS_KN[1])
+    step = 1800.0
+    departures = np.array(["2014-12-01T03:00", "2014-12-02T10:00"], dtype="datetime64[s]")
+    voyage = simulate(route, ww3, barge_transfers(), pack(), departures=departures, step=step)
+    track = route.track(step)
+    seg = Segments(mid_lat=np.asarray(track["lat_deg"], dtype=float), mid_lon=np.asarray(track["lon_deg"], dtype=float),
+                   heading=heading_from_course_deg(np.asarray(track["course_deg"], dtype=float)),
+                   length=np.full(track["elapsed"].size, 1.0))
+    model = SpectralEdgeModel(seg, ww3, barge_transfers(), pack(), speeds=SPEEDS, epoch=departures[0])
+    ids = np.arange(seg.size)
+    speed = list(SPEEDS_KN).index(SPEEDS_KN[1])
+    for k, dep in enumerate(departures):
+        t = (dep - departures[0]).astype(float) + np.round(track["elapsed"])
+        mom = model.moments_at(ids, t)[:, speed]  # (sample, response, order)
+        for c, crit in enumerate(model.criteria):
+            r = model.responses.index(crit.response)
+            u = crit.utilisation({o: mom[:, r, j] for j, o in enumerate(model.orders)})
+            np.testing.assert_allclose(u.max(), voyage["utilisation"].values[k, 0, c], rtol=1e-9)
