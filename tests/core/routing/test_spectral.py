@@ -22,6 +22,8 @@ from _routing_case import (
     spectra_from_partitions,
     spread_swell_models,
 )
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 import seakeep_core as sk
 from seakeep_core.errors import InputError
@@ -231,3 +233,22 @@ def test_edge_model_equals_the_voyage_spectral_path(ww3):
             r = model.responses.index(crit.response)
             u = crit.utilisation({o: mom[:, r, j] for j, o in enumerate(model.orders)})
             np.testing.assert_allclose(u.max(), voyage["utilisation"].values[k, 0, c], rtol=1e-9)
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(alpha=st.floats(-360.0, 360.0), psi=st.floats(0.0, 2 * np.pi), hours=st.floats(0.0, 90.0))
+def test_rotating_sea_and_ship_together_changes_nothing(ww3, alpha, psi, hours):
+    """Invariant (hypothesis): turning the record's directions by α (``dir`` − α, nautical coming-from: every wave
+    turns α counter-clockwise) and the ship heading by the same α leaves every moment unchanged, for any α (the
+    relative headings θ − ψ are the same numbers); 1e-12 of the largest moment. Catches a sign error in the
+    direction conversion or in the ψ grid's origin."""
+    t = np.array([np.round(hours * 3600.0)])
+    moments = []
+    for turn in (0.0, alpha):
+        record = ww3.assign_coords(dir=np.mod(ww3["dir"].values - turn, 360.0))
+        seg = Segments(mid_lat=np.array([19.9]), mid_lon=np.array([92.05]),
+                       heading=np.array([np.mod(psi + np.deg2rad(turn), 2 * np.pi)]), length=np.array([1e3]))
+        model = SpectralEdgeModel(seg, record, barge_transfers(), pack(), speeds=SPEEDS, epoch=ww3["time"].values[0])
+        moments.append(model.moments_at(np.array([0]), t))
+    scale = moments[0].max(axis=(0, 1), keepdims=True)
+    np.testing.assert_allclose(moments[1] / scale, moments[0] / scale, rtol=0, atol=1e-12)
