@@ -21,9 +21,10 @@ shortest edge time expanded in one call, pruned by the heuristic once the end is
 plain Dijkstra (``heuristic=False``), with the ratio to Dijkstra and the share of the time spent in the edge
 model. Goal: < 5 s per route on this 2-core machine.
 
-``--edge-model spectral``: the same storm discretised into 2-D spectra (36 frequencies × 24 directions on a 2° grid,
-:func:`storm_spectra`) through :class:`~seakeep_core.routing.SpectralEdgeModel`, against the parametric model in
-the same run: model build and batched search per route, and their ratios. Goal: build + search < 15 s.
+``--edge-model spectral [--sites]``: the same storm discretised into 2-D spectra (36 frequencies × 24 directions on
+a 2° grid, :func:`storm_spectra`) through :class:`~seakeep_core.routing.SpectralEdgeModel`, against the parametric
+model in the same run: model build and batched search per route, and their ratios (``--sites``: as a point record,
+one site per cell, read by the nearest-site search). Goal: build + search < 15 s.
 """
 
 from __future__ import annotations
@@ -183,7 +184,7 @@ class RealModel:
     ``spectral=True``: :class:`~seakeep_core.routing.SpectralEdgeModel` on :func:`storm_spectra` of the same storm.
     """
 
-    def __init__(self, graph, spectral: bool = False):
+    def __init__(self, graph, spectral: bool = False, sites: bool = False):
         import warnings
 
         from bench_routing_edges import _pack, _transfers
@@ -204,10 +205,15 @@ class RealModel:
             from seakeep_core.routing import SpectralEdgeModel
 
             spectra = storm_spectra(fc)
+            if sites:  # the same spectra as a WW3-style point record: one site per cell
+                spectra = spectra.stack(site=("lat", "lon"))
+                lat, lon = spectra["lat"].values, spectra["lon"].values
+                spectra = spectra.drop_vars(["site", "lat", "lon"]).assign_coords(
+                    site=np.arange(lat.size), latitude=("site", lat), longitude=("site", lon))
             t0 = time.perf_counter()
             self.model = SpectralEdgeModel(Segments.of(graph), spectra, transfers, pack, speeds=self.speeds,
                                            epoch=time_axis[0])
-            self.n_cells = spectra.sizes["lat"] * spectra.sizes["lon"]
+            self.n_cells = spectra.sizes["site"] if sites else spectra.sizes["lat"] * spectra.sizes["lon"]
             self.spectra_shape = (spectra.sizes["freq"], spectra.sizes["dir"])
         else:
             t0 = time.perf_counter()
@@ -242,6 +248,7 @@ def main() -> None:
     p.add_argument("--stencil", type=int, default=32)
     p.add_argument("--edge-model", choices=("real", "synthetic", "spectral"), default="real",
                    help="spectral: the 2-D spectral edge model against the parametric one in the same run")
+    p.add_argument("--sites", action="store_true", help="spectral: the spectra as a point record (nearest site)")
     args = p.parse_args()
     t0 = time.perf_counter()
     LandMask().is_land(0.0, 0.0)  # loads the raster (once per process)
@@ -250,7 +257,7 @@ def main() -> None:
     graph = corridor_graph(START, END, spacing_nm=args.spacing_nm, width_nm=args.width_nm, stencil=args.stencil)
     t_graph = time.perf_counter() - t0
     if args.edge_model == "spectral":
-        spectral_against_parametric(graph, args.repeat)
+        spectral_against_parametric(graph, args.repeat, args.sites)
         return
     t0 = time.perf_counter()
     model = RealModel(graph) if args.edge_model == "real" else TableModel(graph, forecast(), unit_table())
@@ -288,17 +295,17 @@ def main() -> None:
     print(f"goal < 5 s per route; same arrival ({astar.arrival / 3600:.3f} h) in all three; load average "
           f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
 
-def spectral_against_parametric(graph, repeat: int) -> None:
+def spectral_against_parametric(graph, repeat: int, sites: bool = False) -> None:
     """Batched search per route with the spectral and the parametric edge model, same storm, same run."""
     kw = {"wait_step": 3600.0, "max_wait": 3 * 3600.0, "batch": True}
     rows = {}
     for name, spectral in (("parametric", False), ("spectral", True)):
-        model = RealModel(graph, spectral=spectral)
+        model = RealModel(graph, spectral=spectral, sites=sites)
         best, res = _best(lambda m=model: earliest_arrival(graph, 0.0, m, max_speed=m.speeds.max(), **kw), repeat)
         rows[name] = (model, best, res)
         extra = (f", {model.spectra_shape[0]} freq × {model.spectra_shape[1]} dir spectra, ψ grid "
                  f"{np.rad2deg(model.model.psi_step):g}° ({'exact' if model.model.psi_exact else 'interpolated'}), "
-                 f"table {model.model._table.nbytes / 1e6:.0f} MB") if spectral else ""
+                 f"table {model.model._table.nbytes / 1e6:.0f} MB{', sites' if sites else ''}") if spectral else ""
         print(f"{name:10s}: model built in {model.build:5.2f} s ({model.n_times} steps × {model.n_cells} cells"
               f"{extra}); batched search {best:5.2f} s per route, {res.expanded} nodes expanded, arrival "
               f"{res.arrival / 3600:.2f} h")

@@ -110,17 +110,41 @@ def _coordinate(ds: xr.Dataset, names, what: str) -> str:
                      f"{sorted(map(str, ds.variables))})")
 
 
+#: positions per block of the nearest-site search (bounds the (block × sites) distance arrays)
+_SITE_BLOCK = 4096
+#: a site whose great-circle distance on the mean sphere is within this factor of the smallest may be the
+#: geodesically nearest (WGS-84 geodesic / spherical distance ratios differ by < 1.2 % between any two pairs)
+_SPHERE_MARGIN = 1.02
+
+
 def _nearest_sites(lat_s, lon_s, lat, lon, max_distance: float) -> np.ndarray:
-    """Index of the nearest site [geodesic] to each track position; farther than ``max_distance`` [m] → error."""
-    n, m = lat.size, lat_s.size
-    _, _, dist = _GEOD.inv(np.repeat(lon, m), np.repeat(lat, m), np.tile(lon_s, n), np.tile(lat_s, n))
-    dist = dist.reshape(n, m)
-    index = np.argmin(dist, axis=1)
-    far = dist[np.arange(n), index] > max_distance
+    """Index of the nearest site [geodesic] to each track position; farther than ``max_distance`` [m] → error.
+
+    Candidates are screened on the sphere (haversine, vectorised): only sites within ``_SPHERE_MARGIN`` of the
+    smallest spherical distance can be geodesically nearest, and only those pairs are solved on WGS-84 — the same
+    answer as solving every pair, at a cost that stays small for many positions and sites.
+    """
+    lat_s, lon_s = np.radians(np.asarray(lat_s, dtype=float)), np.radians(np.asarray(lon_s, dtype=float))
+    n = lat.size
+    index = np.empty(n, dtype=np.int64)
+    dist = np.empty(n)
+    for a in range(0, n, _SITE_BLOCK):
+        la, lo = np.radians(lat[a:a + _SITE_BLOCK])[:, None], np.radians(lon[a:a + _SITE_BLOCK])[:, None]
+        h = (np.sin((lat_s - la) / 2) ** 2 + np.cos(la) * np.cos(lat_s) * np.sin((lon_s - lo) / 2) ** 2)
+        sphere = 2 * np.arcsin(np.sqrt(np.clip(h, 0.0, 1.0)))  # (block, sites) [rad]
+        rows, cols = np.nonzero(sphere <= _SPHERE_MARGIN * sphere.min(axis=1, keepdims=True) + 1e-9)
+        _, _, g = _GEOD.inv(np.degrees(lo[rows, 0]), np.degrees(la[rows, 0]), np.degrees(lon_s[cols]),
+                            np.degrees(lat_s[cols]))
+        g = np.asarray(g, dtype=float)
+        order = np.lexsort((g, rows))  # per row, the smallest geodesic distance first
+        first = order[np.r_[True, rows[order][1:] != rows[order][:-1]]]
+        index[a + rows[first]] = cols[first]
+        dist[a + rows[first]] = g[first]
+    far = dist > max_distance
     if np.any(far):
         k = int(np.flatnonzero(far)[0])
         raise InputError(f"track sample {k} at ({lat[k]:.3f}°, {lon[k]:.3f}°) is "
-                         f"{dist[k, index[k]] / NAUTICAL_MILE:.0f} nm from the nearest spectral site "
+                         f"{dist[k] / NAUTICAL_MILE:.0f} nm from the nearest spectral site "
                          f"(max_site_distance {max_distance / NAUTICAL_MILE:.0f} nm)")
     return index
 
