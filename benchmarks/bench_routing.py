@@ -212,7 +212,7 @@ class RealModel:
                     site=np.arange(lat.size), latitude=("site", lat), longitude=("site", lon))
             t0 = time.perf_counter()
             self.model = SpectralEdgeModel(Segments.of(graph), spectra, transfers, pack, speeds=self.speeds,
-                                           epoch=time_axis[0])
+                                           epoch=time_axis[0], max_site_distance=100 * 1852.0)  # 2° sites
             self.n_cells = spectra.sizes["site"] if sites else spectra.sizes["lat"] * spectra.sizes["lon"]
             self.spectra_shape = (spectra.sizes["freq"], spectra.sizes["dir"])
         else:

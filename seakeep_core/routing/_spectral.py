@@ -136,7 +136,15 @@ class SpectralEdgeModel(EdgeModelBase):
         self.time_grid = grid
         self._t = (grid - self.epoch).astype(np.int64).astype(float)
         seg = self.segments
-        series, self._point = spectra_points(spectra, seg.mid_lat, seg.mid_lon, max_site_distance=max_site_distance)
+        try:
+            series, self._point = spectra_points(spectra, seg.mid_lat, seg.mid_lon,
+                                                 max_site_distance=max_site_distance)
+        except InputError as exc:
+            if "nearest spectral site" not in str(exc):
+                raise
+            what = str(exc).replace("track sample", "segment midpoint")
+            raise InputError(f"the corridor reaches beyond the spectral sites: {what}; narrow the corridor, raise "
+                             "max_site_distance_nm or give a denser record") from None
         series = series.transpose("time", "point", "freq", "dir")
         if np.any(np.diff(series["freq"].values) <= 0):
             series = series.sortby("freq")

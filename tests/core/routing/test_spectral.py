@@ -190,8 +190,8 @@ def test_real_ww3_record_short_route(ww3):
 
 
 def test_bad_spectral_forecasts(ww3):
-    """Clean InputErrors: no efth/dir, a start farther than max_site_distance from every site, a departure outside
-    the record, a gap in the record."""
+    """Clean InputErrors: no efth/dir, a start farther than max_site_distance from every site, a corridor reaching
+    beyond the sites (94 nm from the nearest, limit 60 nm), a departure outside the record, a gap in the record."""
     kw = {"speeds_kn": SPEEDS_KN, "corridor_width_nm": 20.0, "spacing_nm": 2.0, "stencil": 16, "land": False}
     args = (barge_transfers(), pack())
     seg, _ = _segments(ww3, n=4)
@@ -203,6 +203,9 @@ def test_bad_spectral_forecasts(ww3):
         optimise((18.0, 90.0), (20.05, 92.25), "2014-12-01T06:00", ww3, *args, **kw)
     with pytest.raises(InputError, match="outside the spectral forecast's record"):
         optimise((19.7, 91.85), (20.05, 92.25), "2015-01-01T06:00", ww3, *args, **kw)
+    with pytest.raises(InputError, match=r"corridor reaches beyond the spectral sites: segment midpoint .* 94 nm"):
+        optimise((19.7, 91.85), (20.05, 92.25), "2014-12-01T06:00", ww3, *args,
+                 **{**kw, "corridor_width_nm": 200.0, "spacing_nm": 10.0})
     gappy = ww3.isel(time=[0, 1, 2, 5, 6])
     with pytest.raises(InputError, match="gap"):
         optimise((19.7, 91.85), (20.05, 92.25), "2014-12-01T06:00", gappy, *args, **kw)
