@@ -142,40 +142,19 @@ class TableModel:
 
 
 def storm_spectra(fc, step_deg=2.0, n_freq=36, n_dir=24):
-    """The storm forecast's partitions discretised into a 2-D spectral record on a ``step_deg`` grid.
+    """The storm forecast's partitions as a 2-D spectral record on a ``step_deg`` grid (:func:`partition_spectra`).
 
     Wind sea: JONSWAP γ 3.3, cos-2s s = 10 (the parametric model's); swell: JONSWAP γ 5 spread cos-2s s = 25 (a
-    long-crested swell has no 2-D density); ``n_freq`` log-spaced frequencies 0.035–0.5 Hz × ``n_dir`` directions,
-    ``efth`` [m²/Hz/deg] over (time, lat, lon, freq, dir), nautical coming-from.
+    long-crested swell has no 2-D density); ``n_freq`` log-spaced frequencies 0.035–0.5 Hz × ``n_dir`` directions.
     """
-    import xarray as xr
-
-    from seakeep_core.factories import spectrum, spreading
-    from seakeep_core.voyage._simulate import _partitions
-    from seakeep_core.voyage._table import period_ratio
-    from seakeep_core.waves import _grid
-    from seakeep_core.waves._wavespectra import theta_to_nautical_from
+    from seakeep_core.factories import spreading
+    from seakeep_core.routing import partition_spectra
+    from seakeep_core.voyage import SeaModel
 
     every = round(step_deg / float(fc["lat"][1] - fc["lat"][0]))
-    fc = fc.isel(lat=slice(None, None, every), lon=slice(None, None, every))
-    models = {"wind": ({"gamma": 3.3}, spreading("cos2s", s=10.0)),
-              "swell": ({"gamma": 5.0}, spreading("cos2s", s=25.0))}
-    freq = np.geomspace(0.035, 0.5, n_freq)
-    omega, theta = 2 * np.pi * freq, np.arange(n_dir) * (2 * np.pi / n_dir)
-    shape = (fc.sizes["time"], fc.sizes["lat"], fc.sizes["lon"])
-    density = np.zeros((int(np.prod(shape)), n_freq, n_dir))
-    for part, hs_name, period_name, dir_name in _partitions(fc):
-        params, spread = models[part]
-        factory = lambda hs, tp, p=params: spectrum("jonswap", hs=hs, tp=tp, **p)  # noqa: E731
-        hs = fc[hs_name].values.astype(float).ravel()
-        tp = fc[period_name].values.astype(float).ravel() / period_ratio(factory, period_name.partition("_")[0])
-        d = _grid.spreading_weights(spread, theta, fc[dir_name].values.astype(float).ravel())
-        density += factory(hs, tp).density(omega).reshape(hs.size, n_freq)[:, :, None] * d[:, None, :] / (
-            2 * np.pi / n_dir)
-    efth = density.reshape(*shape, n_freq, n_dir) * 2 * np.pi * np.pi / 180.0
-    return xr.Dataset({"efth": (("time", "lat", "lon", "freq", "dir"), efth)},
-                      coords={"time": fc["time"].values, "lat": fc["lat"].values, "lon": fc["lon"].values,
-                              "freq": freq, "dir": theta_to_nautical_from(theta)})
+    swell = SeaModel("jonswap", {"gamma": 5.0}, spreading("cos2s", s=25.0))
+    return partition_spectra(fc.isel(lat=slice(None, None, every), lon=slice(None, None, every)), {"swell": swell},
+                             freq=np.geomspace(0.035, 0.5, n_freq), n_dir=n_dir)
 
 
 class RealModel:

@@ -6,6 +6,7 @@
   the largest safe speed and the travel time (the ``edge_time`` of the search); :func:`speed_set`.
 - :class:`SpectralEdgeModel` — the same on a 2-D spectral forecast (WW3 / ERA5 ``d2fd`` …): the kernel's moments
   tabulated on a ship-heading grid by a circular correlation; both derive from :class:`EdgeModelBase`.
+- :func:`partition_spectra` — a parametric forecast's partitions as a 2-D spectral record (validation).
 - :func:`storm_forecast` — a synthetic moving-storm forecast in ERA5's layout (tests, examples).
 - :func:`corridor_graph` — a geographic grid graph in a corridor around the great circle, land and no-go
   areas removed; :func:`planar_graph` — a planar grid for analytical tests.
@@ -17,6 +18,7 @@ See ``docs/routing.md`` (use, edge model, validation) and ``docs/routing-engine.
 """
 
 from ._corridor import corridor_graph
+from ._discretise import partition_spectra
 from ._edges import EdgeDetail, EdgeModel, EdgeModelBase, Segments
 from ._graph import STENCILS, Graph, planar_graph, stencil_offsets
 from ._land import LandMask
@@ -26,5 +28,5 @@ from ._spectral import SpectralEdgeModel
 from ._storm import storm_forecast
 
 __all__ = ["STENCILS", "EdgeDetail", "EdgeModel", "EdgeModelBase", "Graph", "LandMask", "NoRouteError", "SearchResult",
-           "Segments", "SpectralEdgeModel", "corridor_graph", "earliest_arrival", "optimise", "planar_graph",
-           "speed_set", "stencil_offsets", "storm_forecast"]
+           "Segments", "SpectralEdgeModel", "corridor_graph", "earliest_arrival", "optimise", "partition_spectra",
+           "planar_graph", "speed_set", "stencil_offsets", "storm_forecast"]

@@ -90,35 +90,8 @@ def coarse_storm():
     return storm(True).isel(lat=slice(2, 18, 2), lon=slice(4, 22, 2)).load()
 
 
-def spectra_from_partitions(forecast, models, *, n_freq: int = 48, n_dir: int = 72):
-    """The forecast's parametric partitions discretised into a 2-D spectral record (wavespectra layout).
+def spectra_from_partitions(forecast, models):
+    """The forecast's partitions as a 2-D record: 48 frequencies 0.03–0.6 Hz × 72 directions (partition_spectra)."""
+    from seakeep_core.routing import partition_spectra
 
-    Each partition's spectrum (its :class:`SeaModel`, Tp from the file's period by ``period_ratio``) is sampled at
-    ``n_freq`` log-spaced frequencies 0.03–0.6 Hz and spread over ``n_dir`` directions with the exact cell
-    integrals of the spreading (``spreading_weights``) divided by the cell width: ``efth`` [m²/Hz/deg] over
-    (time, lat, lon, freq, dir) with ``dir`` nautical coming-from.
-    """
-    import xarray as xr
-
-    from seakeep_core.voyage._simulate import _partitions
-    from seakeep_core.voyage._table import period_ratio
-    from seakeep_core.waves import _grid
-    from seakeep_core.waves._wavespectra import theta_to_nautical_from
-
-    freq = np.geomspace(0.03, 0.6, n_freq)
-    omega = 2 * np.pi * freq
-    theta = np.arange(n_dir) * (2 * np.pi / n_dir)
-    shape = (forecast.sizes["time"], forecast.sizes["lat"], forecast.sizes["lon"])
-    density = np.zeros((int(np.prod(shape)), n_freq, n_dir))  # m²·s/rad²
-    for part, hs_name, period_name, dir_name in _partitions(forecast):
-        model = models[part]
-        factory = model.factory()
-        hs = forecast[hs_name].values.astype(float).ravel()
-        tp = forecast[period_name].values.astype(float).ravel() / period_ratio(factory, period_name.partition("_")[0])
-        s = factory(hs=hs, tp=tp).density(omega).reshape(hs.size, n_freq)
-        d = _grid.spreading_weights(model.spreading, theta, forecast[dir_name].values.astype(float).ravel())
-        density += s[:, :, None] * d[:, None, :] / (2 * np.pi / n_dir)
-    efth = density.reshape(*shape, n_freq, n_dir) * 2 * np.pi * np.pi / 180.0  # → m²/Hz/deg
-    return xr.Dataset({"efth": (("time", "lat", "lon", "freq", "dir"), efth, {"units": "m2/Hz/deg"})},
-                      coords={"time": forecast["time"].values, "lat": forecast["lat"].values,
-                              "lon": forecast["lon"].values, "freq": freq, "dir": theta_to_nautical_from(theta)})
+    return partition_spectra(forecast, models, freq=np.geomspace(0.03, 0.6, 48), n_dir=72)

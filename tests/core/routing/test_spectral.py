@@ -255,3 +255,19 @@ def test_rotating_sea_and_ship_together_changes_nothing(ww3, alpha, psi, hours):
         moments.append(model.moments_at(np.array([0]), t))
     scale = moments[0].max(axis=(0, 1), keepdims=True)
     np.testing.assert_allclose(moments[1] / scale, moments[0] / scale, rtol=0, atol=1e-12)
+
+
+def test_partition_spectra_keeps_the_partitions_energy(partitions):
+    """partition_spectra: Hs = 4√m0 of each discretised spectrum (frequency bins of the record, as the router
+    reads it) equals √(Hs_wind² + Hs_swell²) of the forecast within 1 % (the 0.03–0.6 Hz range and bins); a
+    long-crested partition is refused with a message naming it."""
+    from seakeep_core.metocean._spectra import spectra_variance
+    from seakeep_core.routing import partition_spectra
+
+    fc, _, spectra = partitions
+    _, _, variance = spectra_variance(spectra["efth"].values, spectra["freq"].values, spectra["dir"].values)
+    hs = 4.0 * np.sqrt(variance.sum(axis=(-2, -1)))
+    want = np.sqrt(fc["hs_wind"].values.astype(float) ** 2 + fc["hs_swell"].values.astype(float) ** 2)
+    np.testing.assert_allclose(hs, want, rtol=0.01)
+    with pytest.raises(InputError, match="partition 'swell' needs a sea model with a spreading"):
+        partition_spectra(fc)
