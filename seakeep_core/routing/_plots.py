@@ -146,11 +146,15 @@ def plot_utilisation_along_route(result, path) -> Path:
     ax.hlines(gc_u, gc_t, gc_end, color="tab:blue", lw=1.4,
               label=f"great circle at service speed ({int(result.attrs['gc_legs_violated'])} legs violated, "
                     f"{int(result.attrs.get('gc_legs_on_land', 0))} cross land)")
+    if "imo_limited" in result and bool(result["imo_limited"].any()):
+        imo = result["imo_limited"].values.astype(bool)
+        ax.plot(0.5 * (dep + arr)[imo], result["utilisation"].values[imo], "v", color="tab:purple", ms=7, zorder=5,
+                label="faster speed closed by an IMO Circ.1228 zone")
     ax.axhline(limit, color="k", lw=0.8)
     ax.text(0.0, limit, f" limit {limit:g}", va="bottom", fontsize=8)
     ax.set_ylabel("max utilisation over criteria [-]")
     ax.set_title("utilisation along the route (statistic / allowable, largest over criteria)", fontsize=10)
-    ax.legend(fontsize=8, loc="lower right", framealpha=0.9)
+    ax.legend(fontsize=8, loc="best", framealpha=0.9)
     ax.grid(alpha=0.3)
     sx.hlines(result["speed_kn"].values, dep, arr, color="tab:red", lw=1.8, label="speed through the water")
     sx.set_ylabel("speed [kn]")
