@@ -110,36 +110,50 @@ def _coordinate(ds: xr.Dataset, names, what: str) -> str:
                      f"{sorted(map(str, ds.variables))})")
 
 
-#: positions per block of the nearest-site search (bounds the (block × sites) distance arrays)
-_SITE_BLOCK = 4096
 #: a site whose great-circle distance on the mean sphere is within this factor of the smallest may be the
 #: geodesically nearest (WGS-84 geodesic / spherical distance ratios differ by < 1.2 % between any two pairs)
 _SPHERE_MARGIN = 1.02
 
 
+def _unit_vectors(lat, lon) -> np.ndarray:
+    """Unit vectors (3, n) of positions [deg] on the sphere."""
+    la, lo = np.radians(lat), np.radians(lon)
+    return np.stack([np.cos(la) * np.cos(lo), np.cos(la) * np.sin(lo), np.sin(la)])
+
+
 def _nearest_sites(lat_s, lon_s, lat, lon, max_distance: float) -> np.ndarray:
     """Index of the nearest site [geodesic] to each track position; farther than ``max_distance`` [m] → error.
 
-    Candidates are screened on the sphere (haversine, vectorised): only sites within ``_SPHERE_MARGIN`` of the
-    smallest spherical distance can be geodesically nearest, and only those pairs are solved on WGS-84 — the same
+    Candidates are screened on the sphere: only sites within ``_SPHERE_MARGIN`` of the smallest spherical angle
+    can be geodesically nearest (a k-d tree of unit vectors gives the closest few by chord; a row whose few are
+    all within the margin is screened against every site), and only those pairs are solved on WGS-84 — the same
     answer as solving every pair, at a cost that stays small for many positions and sites.
     """
-    lat_s, lon_s = np.radians(np.asarray(lat_s, dtype=float)), np.radians(np.asarray(lon_s, dtype=float))
-    n = lat.size
-    index = np.empty(n, dtype=np.int64)
-    dist = np.empty(n)
-    for a in range(0, n, _SITE_BLOCK):
-        la, lo = np.radians(lat[a:a + _SITE_BLOCK])[:, None], np.radians(lon[a:a + _SITE_BLOCK])[:, None]
-        h = (np.sin((lat_s - la) / 2) ** 2 + np.cos(la) * np.cos(lat_s) * np.sin((lon_s - lo) / 2) ** 2)
-        sphere = 2 * np.arcsin(np.sqrt(np.clip(h, 0.0, 1.0)))  # (block, sites) [rad]
-        rows, cols = np.nonzero(sphere <= _SPHERE_MARGIN * sphere.min(axis=1, keepdims=True) + 1e-9)
-        _, _, g = _GEOD.inv(np.degrees(lo[rows, 0]), np.degrees(la[rows, 0]), np.degrees(lon_s[cols]),
-                            np.degrees(lat_s[cols]))
-        g = np.asarray(g, dtype=float)
-        order = np.lexsort((g, rows))  # per row, the smallest geodesic distance first
-        first = order[np.r_[True, rows[order][1:] != rows[order][:-1]]]
-        index[a + rows[first]] = cols[first]
-        dist[a + rows[first]] = g[first]
+    from scipy.spatial import cKDTree
+
+    lat_s, lon_s = np.asarray(lat_s, dtype=float), np.asarray(lon_s, dtype=float)
+    sites = _unit_vectors(lat_s, lon_s).T  # (m, 3)
+    points = _unit_vectors(lat, lon).T
+    m, k = lat_s.size, min(3, lat_s.size)
+    chord, near = cKDTree(sites).query(points, k=k)
+    chord, near = chord.reshape(lat.size, k), near.reshape(lat.size, k)
+    angle = 2 * np.arcsin(np.clip(chord / 2, 0.0, 1.0))
+    candidate = angle <= _SPHERE_MARGIN * angle[:, :1] + 1e-9
+    rows, slot = np.nonzero(candidate)
+    cols = near[rows, slot]
+    crowded = np.flatnonzero(candidate[:, -1]) if k < m else np.empty(0, dtype=np.int64)
+    if crowded.size:  # more candidates than the tree returned: screen those rows against every site
+        cosine = points[crowded] @ sites.T
+        limit = np.cos(np.minimum(_SPHERE_MARGIN * angle[crowded, :1] + 1e-9, np.pi))
+        extra_r, extra_c = np.nonzero(cosine >= limit)
+        keep = ~np.isin(rows, crowded)
+        rows, cols = np.concatenate([rows[keep], crowded[extra_r]]), np.concatenate([cols[keep], extra_c])
+    _, _, g = _GEOD.inv(lon[rows], lat[rows], lon_s[cols], lat_s[cols])
+    g = np.asarray(g, dtype=float)
+    order = np.lexsort((g, rows))  # per row, the smallest geodesic distance first
+    first = order[np.r_[True, rows[order][1:] != rows[order][:-1]]]
+    index, dist = np.empty(lat.size, dtype=np.int64), np.empty(lat.size)
+    index[rows[first]], dist[rows[first]] = cols[first], g[first]
     far = dist > max_distance
     if np.any(far):
         k = int(np.flatnonzero(far)[0])

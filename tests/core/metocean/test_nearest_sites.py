@@ -32,3 +32,14 @@ def test_nearest_site_equals_brute_force(seed, m, spread):
     got = _nearest_sites(lat_s, lon_s, lat, lon, 1e9)
     d = _brute(lat_s, lon_s, lat, lon)
     np.testing.assert_allclose(d[np.arange(lat.size), got], d.min(axis=1), rtol=0, atol=1e-6)
+
+
+def test_many_equidistant_sites_are_all_weighed():
+    """A position at the centre of a ring of 24 sites 1° away (all within the spherical screen's margin, more than
+    the k-d tree's first few): the chosen site is still the geodesically nearest of all 24 (1e-6 m)."""
+    bearing = np.deg2rad(np.arange(24) * 15.0)
+    lat_s, lon_s = 50.0 + np.cos(bearing), -20.0 + np.sin(bearing) / np.cos(np.deg2rad(50.0))
+    lat, lon = np.array([50.0, 50.001]), np.array([-20.0, -20.0])
+    got = _nearest_sites(lat_s, lon_s, lat, lon, 1e9)
+    d = _brute(lat_s, lon_s, lat, lon)
+    np.testing.assert_allclose(d[np.arange(2), got], d.min(axis=1), rtol=0, atol=1e-6)
