@@ -46,8 +46,8 @@ FALLBACK_PSI_STEP_DEG = 2.5
 MAX_REFINE = 8
 #: re-check tolerance [-] when the ψ nodes hold every kink (the table equals the direct path to rounding)
 EXACT_TOLERANCE = 1e-9
-#: re-check tolerance [-] on the fallback ψ grid (linear interpolation between 2.5° nodes; measured ≤ 0.3 % in
-#: tests/core/routing/test_spectral.py)
+#: re-check tolerance [-] on the fallback ψ grid (linear interpolation between 2.5° nodes): off the kinks the error
+#: is 3.4 % of the largest moment at Δψ = 15° and 0.42 % at 5° (tests/core/routing/test_spectral.py), below 1 % at 2.5°
 PSI_GRID_TOLERANCE = 0.01
 #: (record time × point) sea states per block of the tabulation (bounds the temporaries)
 BLOCK = 4096

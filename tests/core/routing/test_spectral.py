@@ -90,7 +90,7 @@ def test_psi_grid_error_is_first_order_and_bounded(ww3):
     """On a ψ grid that misses the kinks (``refine`` 1 and 3: Δψ = 15° and 5°, not divisors of the 7.5° transfer
     grid) the linear interpolation of the piecewise-linear m(ψ) is not exact: its error against the direct kernel
     (fraction of each response's largest moment) falls at least linearly with Δψ, and extrapolated to the 2.5°
-    fallback grid stays below PSI_GRID_TOLERANCE. Measured: 3.4 % at 15°, see docs/routing.md for 5°."""
+    fallback grid stays below PSI_GRID_TOLERANCE. Measured: 3.4 % at 15°, 0.42 % at 5°."""
     seg, rng = _segments(ww3, seed=2)
     ids = np.arange(seg.size)
     t = np.round(rng.random(seg.size) * 4 * 86400.0)
