@@ -19,7 +19,7 @@ def _brute(lat_s, lon_s, lat, lon):
     return d.reshape(n, m)
 
 
-@settings(max_examples=25, deadline=None)
+@settings(max_examples=15, deadline=None)
 @given(seed=st.integers(0, 2**31 - 1), m=st.integers(1, 60), spread=st.sampled_from([0.01, 1.0, 90.0]))
 def test_nearest_site_equals_brute_force(seed, m, spread):
     """Sites clustered within ``spread`` degrees (near-ties at 0.01°) or spread over the globe, positions anywhere

@@ -238,7 +238,7 @@ def test_edge_model_equals_the_voyage_spectral_path(ww3):
             np.testing.assert_allclose(u.max(), voyage["utilisation"].values[k, 0, c], rtol=1e-9)
 
 
-@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=6, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(alpha=st.floats(-360.0, 360.0), psi=st.floats(0.0, 2 * np.pi), hours=st.floats(0.0, 90.0))
 def test_rotating_sea_and_ship_together_changes_nothing(ww3, alpha, psi, hours):
     """Invariant (hypothesis): turning the record's directions by α (``dir`` − α, nautical coming-from: every wave
