@@ -49,6 +49,8 @@ EXACT_TOLERANCE = 1e-9
 #: re-check tolerance [-] on the fallback ψ grid (linear interpolation between 2.5° nodes): off the kinks the error
 #: is 3.4 % of the largest moment at Δψ = 15° and 0.42 % at 5° (tests/core/routing/test_spectral.py), below 1 % at 2.5°
 PSI_GRID_TOLERANCE = 0.01
+#: warn when more than this fraction of the forecast's wave variance lies outside the transfers' frequencies
+ENERGY_TOLERANCE = 1e-2
 #: (record time × point) sea states per block of the tabulation (bounds the temporaries)
 BLOCK = 4096
 
@@ -181,6 +183,12 @@ class SpectralEdgeModel(EdgeModelBase):
         from ..statistics import prepare_transfer
 
         tr = prepare_transfer(self.transfers)
+        outside = (self.omega < tr.omega.min()) | (self.omega > tr.omega.max())
+        lost = float(variance[:, :, outside].sum()) / max(float(variance.sum()), 1e-300)
+        if lost > ENERGY_TOLERANCE:
+            warnings.warn(f"{100 * lost:.3g} % of the wave variance of the spectral forecast at the corridor's points "
+                          f"lies outside the transfers' frequency range [{tr.omega.min():.3g}, {tr.omega.max():.3g}] "
+                          f"rad/s, where the responses are taken as zero", SeakeepWarning, stacklevel=4)
         p, self.psi_exact = _refinement(step, tr.heading, refine)
         n = n_d * p
         self.refine, self.psi_step = p, step / p

@@ -191,10 +191,13 @@ def test_real_ww3_record_short_route(ww3):
 
 def test_bad_spectral_forecasts(ww3):
     """Clean InputErrors: no efth/dir, a start farther than max_site_distance from every site, a corridor reaching
-    beyond the sites (94 nm from the nearest, limit 60 nm), a departure outside the record, a gap in the record."""
+    beyond the sites (94 nm from the nearest, limit 60 nm), a departure outside the record, a gap in the record;
+    a warning when the record's energy lies beyond the transfers' frequencies (13 % of the WW3 variance)."""
     kw = {"speeds_kn": SPEEDS_KN, "corridor_width_nm": 20.0, "spacing_nm": 2.0, "stencil": 16, "land": False}
     args = (barge_transfers(), pack())
     seg, _ = _segments(ww3, n=4)
+    with pytest.warns(sk.SeakeepWarning, match=r"% of the wave variance of the spectral forecast .* outside"):
+        SpectralEdgeModel(seg, ww3, *args, speeds=SPEEDS, epoch=ww3["time"].values[0])  # WW3 to 2.6 rad/s
     with pytest.raises(InputError, match="efth"):
         SpectralEdgeModel(seg, ww3.drop_vars("efth"), *args, speeds=SPEEDS, epoch=ww3["time"].values[0])
     with pytest.raises(InputError, match="'dir'"):
