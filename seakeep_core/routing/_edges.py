@@ -17,6 +17,10 @@ speed as hard constraints.
 
 The forecast is pre-extracted once at every segment's cell, so a call is numpy indexing and one
 interpolation of the tables, vectorised over (segments × departure times × speeds × criteria).
+
+:class:`EdgeModelBase` holds what every edge model shares (criteria, speed set, limit, IMO zones, the speed choice
+of :meth:`~EdgeModelBase.detail`); :class:`EdgeModel` (here) and :class:`~seakeep_core.routing.SpectralEdgeModel`
+(2-D spectra, :mod:`._spectral`) supply the moments and the re-check's direct path.
 """
 
 from __future__ import annotations

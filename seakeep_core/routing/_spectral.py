@@ -33,11 +33,11 @@ from __future__ import annotations
 
 import warnings
 
-import attrs
 import numpy as np
 
 from ..conventions import NAUTICAL_MILE
 from ..errors import InputError, SeakeepWarning
+from ..voyage._simulate import _Sea
 from ._edges import EdgeModelBase, Segments, check_time_grid
 
 #: ψ step [deg] of the fallback grid when the transfer's headings are not commensurate with the spectra's
@@ -53,13 +53,6 @@ PSI_GRID_TOLERANCE = 0.01
 ENERGY_TOLERANCE = 1e-2
 #: (record time × point) sea states per block of the tabulation (bounds the temporaries)
 BLOCK = 4096
-
-
-@attrs.frozen
-class _Sea:
-    omega: np.ndarray
-    direction: np.ndarray
-    variance: np.ndarray
 
 
 def spectral_bulk(omega, direction, variance) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
