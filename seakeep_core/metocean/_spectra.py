@@ -110,17 +110,55 @@ def _coordinate(ds: xr.Dataset, names, what: str) -> str:
                      f"{sorted(map(str, ds.variables))})")
 
 
+#: a site whose great-circle distance on the mean sphere is within this factor of the smallest may be the
+#: geodesically nearest (WGS-84 geodesic / spherical distance ratios differ by < 1.2 % between any two pairs)
+_SPHERE_MARGIN = 1.02
+
+
+def _unit_vectors(lat, lon) -> np.ndarray:
+    """Unit vectors (3, n) of positions [deg] on the sphere."""
+    la, lo = np.radians(lat), np.radians(lon)
+    return np.stack([np.cos(la) * np.cos(lo), np.cos(la) * np.sin(lo), np.sin(la)])
+
+
 def _nearest_sites(lat_s, lon_s, lat, lon, max_distance: float) -> np.ndarray:
-    """Index of the nearest site [geodesic] to each track position; farther than ``max_distance`` [m] → error."""
-    n, m = lat.size, lat_s.size
-    _, _, dist = _GEOD.inv(np.repeat(lon, m), np.repeat(lat, m), np.tile(lon_s, n), np.tile(lat_s, n))
-    dist = dist.reshape(n, m)
-    index = np.argmin(dist, axis=1)
-    far = dist[np.arange(n), index] > max_distance
+    """Index of the nearest site [geodesic] to each track position; farther than ``max_distance`` [m] → error.
+
+    Candidates are screened on the sphere: only sites within ``_SPHERE_MARGIN`` of the smallest spherical angle
+    can be geodesically nearest (a k-d tree of unit vectors gives the closest few by chord; a row whose few are
+    all within the margin is screened against every site), and only those pairs are solved on WGS-84 — the same
+    answer as solving every pair, at a cost that stays small for many positions and sites.
+    """
+    from scipy.spatial import cKDTree
+
+    lat_s, lon_s = np.asarray(lat_s, dtype=float), np.asarray(lon_s, dtype=float)
+    sites = _unit_vectors(lat_s, lon_s).T  # (m, 3)
+    points = _unit_vectors(lat, lon).T
+    m, k = lat_s.size, min(3, lat_s.size)
+    chord, near = cKDTree(sites).query(points, k=k)
+    chord, near = chord.reshape(lat.size, k), near.reshape(lat.size, k)
+    angle = 2 * np.arcsin(np.clip(chord / 2, 0.0, 1.0))
+    candidate = angle <= _SPHERE_MARGIN * angle[:, :1] + 1e-9
+    rows, slot = np.nonzero(candidate)
+    cols = near[rows, slot]
+    crowded = np.flatnonzero(candidate[:, -1]) if k < m else np.empty(0, dtype=np.int64)
+    if crowded.size:  # more candidates than the tree returned: screen those rows against every site
+        cosine = points[crowded] @ sites.T
+        limit = np.cos(np.minimum(_SPHERE_MARGIN * angle[crowded, :1] + 1e-9, np.pi))
+        extra_r, extra_c = np.nonzero(cosine >= limit)
+        keep = ~np.isin(rows, crowded)
+        rows, cols = np.concatenate([rows[keep], crowded[extra_r]]), np.concatenate([cols[keep], extra_c])
+    _, _, g = _GEOD.inv(lon[rows], lat[rows], lon_s[cols], lat_s[cols])
+    g = np.asarray(g, dtype=float)
+    order = np.lexsort((g, rows))  # per row, the smallest geodesic distance first
+    first = order[np.r_[True, rows[order][1:] != rows[order][:-1]]]
+    index, dist = np.empty(lat.size, dtype=np.int64), np.empty(lat.size)
+    index[rows[first]], dist[rows[first]] = cols[first], g[first]
+    far = dist > max_distance
     if np.any(far):
         k = int(np.flatnonzero(far)[0])
         raise InputError(f"track sample {k} at ({lat[k]:.3f}°, {lon[k]:.3f}°) is "
-                         f"{dist[k, index[k]] / NAUTICAL_MILE:.0f} nm from the nearest spectral site "
+                         f"{dist[k] / NAUTICAL_MILE:.0f} nm from the nearest spectral site "
                          f"(max_site_distance {max_distance / NAUTICAL_MILE:.0f} nm)")
     return index
 
@@ -162,22 +200,7 @@ def spectra_along_track(spectra: xr.Dataset, lat, lon, times, *, max_site_distan
     if "time" not in efth.dims:
         raise InputError(f"the spectral record's 'efth' has no 'time' dim (dims {efth.dims})")
     lat, lon, times = track_arrays(lat, lon, times)
-    lat_name, lon_name = _coordinate(spectra, _LAT_NAMES, "latitude"), _coordinate(spectra, _LON_NAMES, "longitude")
-    point_dims = [d for d in efth.dims if d not in ("time", "freq", "dir")]
-    if point_dims == ["site"]:
-        index = _nearest_sites(_site_positions(spectra, lat_name), _site_positions(spectra, lon_name), lat, lon,
-                               max_site_distance)
-        used, point = np.unique(index, return_inverse=True)
-        series = efth.isel(site=xr.DataArray(used, dims="point"))
-    elif sorted(point_dims) == sorted([lat_name, lon_name]):
-        iy = _nearest(np.asarray(spectra[lat_name].values, dtype=float), lat, "latitude")
-        ix = _nearest(np.asarray(spectra[lon_name].values, dtype=float), lon, "longitude", periodic=True)
-        used, point = np.unique(np.column_stack([iy, ix]), axis=0, return_inverse=True)
-        series = efth.isel({lat_name: xr.DataArray(used[:, 0], dims="point"),
-                            lon_name: xr.DataArray(used[:, 1], dims="point")})
-    else:
-        raise InputError(f"the spectral record's points must be a 'site' dim or {lat_name}/{lon_name} dims; 'efth' "
-                         f"has dims {efth.dims}")
+    series, point = spectra_points(spectra, lat, lon, max_site_distance=max_site_distance)
     grid_time = np.asarray(spectra["time"].values)
     if grid_time.size > 1 and np.any(np.diff(grid_time) <= np.timedelta64(0, "s")):
         raise InputError("the spectral record's times must be increasing and unique")
@@ -192,14 +215,54 @@ def spectra_along_track(spectra: xr.Dataset, lat, lon, times, *, max_site_distan
         k = int(np.flatnonzero(point == p)[0])
         raise InputError(f"the spectral record has a missing or negative density at {grid_time[first + t]} for track "
                          f"sample {k} ({lat[k]:.3f}°, {lon[k]:.3f}°)")
+    omega, direction, variance = spectra_variance(values, series["freq"].values, series["dir"].values)
+    return SpectraTrack(omega=omega, direction=direction, variance=variance, time_index=time_index - first,
+                        weight=weight, point=point.ravel())
+
+
+def spectra_points(spectra: xr.Dataset, lat, lon, *, max_site_distance: float = 60 * NAUTICAL_MILE):
+    """The record's ``efth`` at the points positions ``lat``, ``lon`` [deg] read, and which point each reads.
+
+    Point records (``site``): the nearest site by geodesic distance, farther than ``max_site_distance`` [m] → error.
+    Gridded records (``lat``/``lon`` dims): the nearest cell. Returns ``efth`` over (time, point, freq, dir) of the
+    used points only, and the index of the used point per position (n,).
+    """
+    efth = spectra["efth"]
+    lat, lon = np.atleast_1d(np.asarray(lat, dtype=float)), np.atleast_1d(np.asarray(lon, dtype=float))
+    lat_name, lon_name = _coordinate(spectra, _LAT_NAMES, "latitude"), _coordinate(spectra, _LON_NAMES, "longitude")
+    point_dims = [d for d in efth.dims if d not in ("time", "freq", "dir")]
+    if point_dims == ["site"]:
+        index = _nearest_sites(_site_positions(spectra, lat_name), _site_positions(spectra, lon_name), lat, lon,
+                               max_site_distance)
+        used, point = np.unique(index, return_inverse=True)
+        series = efth.isel(site=xr.DataArray(used, dims="point"))
+    elif sorted(point_dims) == sorted([lat_name, lon_name]):
+        iy = _nearest(np.asarray(spectra[lat_name].values, dtype=float), lat, "latitude")
+        ix = _nearest(np.asarray(spectra[lon_name].values, dtype=float), lon, "longitude", periodic=True)
+        n_lon = spectra.sizes[lon_name]
+        used, point = np.unique(np.asarray(iy, dtype=np.int64).ravel() * n_lon + np.asarray(ix).ravel(),
+                                return_inverse=True)  # cells in (lat, lon) order, as unique rows would be
+        series = efth.isel({lat_name: xr.DataArray(used // n_lon, dims="point"),
+                            lon_name: xr.DataArray(used % n_lon, dims="point")})
+    else:
+        raise InputError(f"the spectral record's points must be a 'site' dim or {lat_name}/{lon_name} dims; 'efth' "
+                         f"has dims {efth.dims}")
+    return series, point.ravel()
+
+
+def spectra_variance(values, freq, dir_deg) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``efth`` values (..., freq, dir) [m²/Hz/deg, nautical coming-from] → seakeep's frame.
+
+    Returns ω [rad/s], θ [rad, direction of travel CCW from East, increasing] and the variance per (ω, θ) cell
+    [m²] (..., n_w, n_d) — the conversion of :meth:`SeaState.from_wavespectra` (frequency bins).
+    """
     from ..waves import SeaState
     from ..waves._wavespectra import nautical_from_to_theta
 
-    freq = np.asarray(series["freq"].values, dtype=float)
-    nt, npnt = values.shape[:2]
-    density = values.reshape(nt * npnt, freq.size, -1) * (180.0 / np.pi) / (2.0 * np.pi)  # m²/Hz/deg → m²·s/rad²
-    grid = SeaState.from_grid(2 * np.pi * freq, nautical_from_to_theta(series["dir"].values), density,
-                              frequency_quadrature="bins")
-    variance = np.asarray(grid.variance).reshape(nt, npnt, freq.size, -1)
-    return SpectraTrack(omega=np.asarray(grid.omega), direction=np.asarray(grid.direction), variance=variance,
-                        time_index=time_index - first, weight=weight, point=point.ravel())
+    values = np.asarray(values, dtype=float)
+    freq = np.asarray(freq, dtype=float)
+    lead = values.shape[:-2]
+    density = values.reshape(-1, freq.size, values.shape[-1]) * (180.0 / np.pi) / (2.0 * np.pi)  # → m²·s/rad²
+    grid = SeaState.from_grid(2 * np.pi * freq, nautical_from_to_theta(dir_deg), density, frequency_quadrature="bins")
+    variance = np.asarray(grid.variance).reshape(*lead, freq.size, -1)
+    return np.asarray(grid.omega), np.asarray(grid.direction), variance

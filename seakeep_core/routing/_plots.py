@@ -35,21 +35,46 @@ def _position_at(result, when):
     return lat[k] + f * (lat[k + 1] - lat[k]), lon[k] + f * (lon[k + 1] - lon[k])
 
 
+def _hs_fields(forecast, times, la0, la1, lo0, lo1):
+    """(lon, lat, Hs per panel time, gridded) of the forecast in the box; a spectral record gives Hs = 4√m0 of
+    its spectra (:func:`~seakeep_core.metocean.mean_hs` of the record interpolated at each time), at its sites
+    (``gridded`` False: points) or cells."""
+    from ..metocean import is_spectral, mean_hs
+
+    stamps = times.astype("datetime64[ns]")
+    if not is_spectral(forecast):
+        box = forecast.sel(lat=slice(la0, la1), lon=slice(lo0, lo1))
+        return box["lon"].values, box["lat"].values, box["hs"].interp(time=stamps).values, True
+    from ..metocean._spectra import _LAT_NAMES, _LON_NAMES, _coordinate, _site_positions
+
+    lat_name, lon_name = _coordinate(forecast, _LAT_NAMES, "latitude"), _coordinate(forecast, _LON_NAMES, "longitude")
+    record = forecast["time"].values
+    stamps = np.clip(stamps, record[0], record[-1])
+    at = [mean_hs(forecast[["efth"]].interp(time=[t])) for t in stamps]
+    if "site" in forecast["efth"].dims:
+        hs = np.stack([h.transpose("site").values for h in at])
+        return _site_positions(forecast, lon_name), _site_positions(forecast, lat_name), hs, False
+    hs = np.stack([h.transpose(lat_name, lon_name).values for h in at])
+    return forecast[lon_name].values.astype(float), forecast[lat_name].values.astype(float), hs, True
+
+
 def plot_route_map(result, forecast, path, *, land=None, panels: int = 4, tick_hours: float = 6.0) -> Path:
     """Small multiples: the route (red) and the great circle (dashed) over the forecast's total Hs at
     ``panels`` times from departure to arrival, the ship's position at each, land filled from ``land``
-    (a LandMask), time ticks every ``tick_hours`` [h] along the route. PNG; axes latitude/longitude [deg]."""
+    (a LandMask), time ticks every ``tick_hours`` [h] along the route. A spectral forecast draws Hs = 4√m0 of its
+    spectra, at its sites (dots) or cells. PNG; axes latitude/longitude [deg]."""
     plt = _pyplot()
     lat, lon, t = _track(result)
     gc_lat, gc_lon = result["gc_lat"].values, result["gc_lon"].values
     pad = 1.0
     la0, la1 = min(lat.min(), gc_lat.min()) - pad, max(lat.max(), gc_lat.max()) + pad
     lo0, lo1 = min(lon.min(), gc_lon.min()) - pad, max(lon.max(), gc_lon.max()) + pad
-    box = forecast.sel(lat=slice(la0, la1), lon=slice(lo0, lo1))
     grid = land_grid(land.is_land, (la0, la1), (lo0, lo1)) if land else None
     times = t[0] + (t[-1] - t[0]) * np.linspace(0.0, 1.0, panels)
-    hs_all = box["hs"].interp(time=times.astype("datetime64[ns]")).values
+    field_lon, field_lat, hs_all, gridded = _hs_fields(forecast, times, la0, la1, lo0, lo1)
     vmax = float(np.nanmax(hs_all))
+    # sites: a scale spanning the values met (a few sites of similar Hs would all look alike from 0)
+    vmin = 0.0 if gridded else max(0.0, float(np.nanmin(hs_all)) - 0.1 * max(vmax - float(np.nanmin(hs_all)), 0.5))
     aspect = 1.0 / np.cos(np.deg2rad(0.5 * (la0 + la1)))
     ratio = (la1 - la0) * aspect / (lo1 - lo0)  # panel height / width
     cols = panels if ratio > 1.2 else min(panels, 2)
@@ -65,8 +90,17 @@ def plot_route_map(result, forecast, path, *, land=None, panels: int = 4, tick_h
         if k >= panels:
             ax.set_visible(False)
             continue
-        mesh = ax.pcolormesh(box["lon"].values, box["lat"].values, hs_all[k], shading="nearest", cmap="viridis",
-                             vmin=0.0, vmax=vmax)
+        if gridded:
+            mesh = ax.pcolormesh(field_lon, field_lat, hs_all[k], shading="nearest", cmap="viridis", vmin=vmin,
+                                 vmax=vmax)
+        else:
+            ax.set_facecolor("0.8")
+            mesh = ax.scatter(field_lon, field_lat, c=hs_all[k], s=140, cmap="viridis", vmin=vmin, vmax=vmax,
+                              edgecolors="k", linewidths=0.6, zorder=3, label="spectral sites")
+            if field_lon.size <= 30:
+                for x, y, h in zip(field_lon, field_lat, hs_all[k], strict=True):
+                    ax.annotate(f"{h:.2f} m", (x, y), xytext=(7, 5), textcoords="offset points", fontsize=7,
+                                zorder=7)
         draw_land(ax, grid)
         ax.plot(gc_lon, gc_lat, "--", color="white", lw=1.4, label="great circle", zorder=4)
         ax.plot(lon, lat, "-", color="tab:red", lw=2.0, label="optimised route", zorder=5)
@@ -112,11 +146,15 @@ def plot_utilisation_along_route(result, path) -> Path:
     ax.hlines(gc_u, gc_t, gc_end, color="tab:blue", lw=1.4,
               label=f"great circle at service speed ({int(result.attrs['gc_legs_violated'])} legs violated, "
                     f"{int(result.attrs.get('gc_legs_on_land', 0))} cross land)")
+    if "imo_limited" in result and bool(result["imo_limited"].any()):
+        imo = result["imo_limited"].values.astype(bool)
+        ax.plot(0.5 * (dep + arr)[imo], result["utilisation"].values[imo], "v", color="tab:purple", ms=7, zorder=5,
+                label="faster speed closed by an IMO Circ.1228 zone")
     ax.axhline(limit, color="k", lw=0.8)
     ax.text(0.0, limit, f" limit {limit:g}", va="bottom", fontsize=8)
     ax.set_ylabel("max utilisation over criteria [-]")
     ax.set_title("utilisation along the route (statistic / allowable, largest over criteria)", fontsize=10)
-    ax.legend(fontsize=8, loc="lower right", framealpha=0.9)
+    ax.legend(fontsize=8, loc="best", framealpha=0.9)
     ax.grid(alpha=0.3)
     sx.hlines(result["speed_kn"].values, dep, arr, color="tab:red", lw=1.8, label="speed through the water")
     sx.set_ylabel("speed [kn]")

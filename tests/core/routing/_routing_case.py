@@ -72,3 +72,26 @@ def storm(passing: bool = False):
     raw = storm_forecast(np.arange(42.0, 51.01, 0.5), np.arange(-14.0, -1.99, 0.5), time, track=track, peak_hs=8.0,
                          radius_km=120.0, background_hs=1.0, swell_hs=0.8)
     return canonicalise(raw, source="synthetic storm")
+
+
+def spread_swell_models():
+    """Sea models with a spread swell (JONSWAP γ 5, cos-2s s = 25) so both partitions discretise on a 2-D grid."""
+    from seakeep_core.factories import spreading
+    from seakeep_core.voyage import SeaModel
+    from seakeep_core.voyage._simulate import default_sea_models
+
+    swell = SeaModel("jonswap", {"gamma": 5.0}, spreading("cos2s", s=25.0))
+    return {**default_sea_models(), "swell": swell}
+
+
+@functools.cache
+def coarse_storm():
+    """The passing storm of :func:`storm` on a 1° grid (every other cell) around the route, 3-hourly."""
+    return storm(True).isel(lat=slice(2, 18, 2), lon=slice(4, 22, 2)).load()
+
+
+def spectra_from_partitions(forecast, models):
+    """The forecast's partitions as a 2-D record: 48 frequencies 0.03–0.6 Hz × 72 directions (partition_spectra)."""
+    from seakeep_core.routing import partition_spectra
+
+    return partition_spectra(forecast, models, freq=np.geomspace(0.03, 0.6, 48), n_dir=72)
