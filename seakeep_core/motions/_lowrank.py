@@ -29,19 +29,32 @@ class LowRankSystem:
         Additional damping that does not depend on the motion, broadcastable to (n_w, n_h, n_s, 6, 6).
     models : sequence of DampingModel
         The amplitude-dependent models (their :meth:`~DampingModel.sea_state_damping`).
+    solve : bool
+        Factorise now (default). ``False`` leaves it to the caller: :meth:`right_hand_sides` solved with
+        the impedance of the fixed damping, passed to :meth:`attach` (several systems solved in one stacked
+        solve, :mod:`._stacked`); ``fixed_damping`` is then not used.
     """
 
-    def __init__(self, system, fixed_damping, models):
+    def __init__(self, system, fixed_damping, models, *, solve: bool = True):
         self.system = system
         ctx = system.context()
         self.terms = [(m.name, *m.sea_state_damping(ctx)) for m in models]
         self.dofs = tuple(sorted(set().union(*(d for _, d, _ in self.terms))))
-        n = len(self.dofs)
-        rhs = np.zeros((*system.omega_e.shape, 6, 1 + n), dtype=complex)
+        if solve:
+            self.attach(system.solve_many(system.impedance(fixed_damping), self.right_hand_sides()))
+
+    def right_hand_sides(self) -> np.ndarray:
+        """[F, e_d for d in D] (w, h, s, 6, 1 + |D|): the excitation and unit loads on the varying DOFs."""
+        system = self.system
+        rhs = np.zeros((*system.omega_e.shape, 6, 1 + len(self.dofs)), dtype=complex)
         rhs[..., 0] = system.excitation
         for i, dof in enumerate(self.dofs):
             rhs[..., dof, 1 + i] = 1.0
-        sol = system.solve_many(system.impedance(fixed_damping), rhs)
+        return rhs
+
+    def attach(self, sol: np.ndarray) -> None:
+        """Take Z0⁻¹ · :meth:`right_hand_sides` (w, h, s, 6, 1 + |D|), solved by the caller or by ``__init__``."""
+        system, n = self.system, len(self.dofs)
         self.xi0, self.g = sol[..., 0], sol[..., 1:]  # (w, h, s, 6), (w, h, s, 6, n)
         self.g_dd = self.g[..., self.dofs, :]  # (w, h, s, n, n)
         self.iwe = 1j * system.omega_e

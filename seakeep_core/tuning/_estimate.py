@@ -493,6 +493,13 @@ def estimate(model, measurements, priors, *, method: str = "lm", mcmc: bool = Fa
         Evaluates the perturbed parameter sets of a Jacobian in parallel (results identical).
     progress : callable, optional
         ``progress(step, done, total)`` per iteration.
+
+    Every solve uses ONE frequency grid, planned before the first from the refined grids at the prior means
+    and at ±2 prior standard deviations of each parameter (in its working space, one at a time; values the
+    model cannot take are left out) (:mod:`._grid`), so that the forward model is smooth in θ across the
+    iterations and the finite differences. When every estimated parameter is
+    :attr:`~seakeep_core.tuning.Parameter.stackable` and no executor is given, the parameter sets of a
+    Jacobian are solved in one stacked solve.
     """
     from ._noise import measurement_noise
     from ._parameters import parameter
@@ -502,6 +509,7 @@ def estimate(model, measurements, priors, *, method: str = "lm", mcmc: bool = Fa
     priors = _priors(priors)
     units = tuple(parameter(p.name).units for p in priors)
     names = [p.name for p in priors]
+    model = _planned(model, priors, measurements)
     start = model.with_values({p.name: p.mean for p in priors})
     std = np.array([np.nan if m.std is None else m.std for m in measurements])
     missing = np.flatnonzero(np.isnan(std))
@@ -511,10 +519,39 @@ def estimate(model, measurements, priors, *, method: str = "lm", mcmc: bool = Fa
     def one(theta):
         return predict(model.with_values(dict(zip(names, (float(t) for t in theta), strict=True))), measurements)
 
+    stackable = all(parameter(n).stackable for n in names) and model.solve_options.get("omegas") is not None
+
     def forward(thetas):
+        if stackable and executor is None and len(thetas) > 1:
+            from ._stack import predict_many
+
+            return predict_many([model.with_values(dict(zip(names, (float(t) for t in theta), strict=True)))
+                                 for theta in thetas], measurements)
         mapped = map(one, thetas) if executor is None or len(thetas) == 1 else executor.map(one, thetas)
         return np.stack(list(mapped))
 
     return estimate_function(forward, [m.value for m in measurements], std, priors, method=method, mcmc=mcmc,
                              units=units, labels=tuple(m.name for m in measurements), progress=progress,
                              **options)
+
+
+def _planned(model, priors, measurements):
+    """``model`` on one ω grid planned at the prior means and ±2 prior std of each parameter (see estimate)."""
+    from ._grid import common_grid, with_grid
+
+    centre, scale, log = _working(priors)
+    names = [p.name for p in priors]
+    points = [centre]
+    for j in range(len(priors)):
+        for sign in (-2.0, 2.0):
+            u = centre.copy()
+            u[j] += sign * scale[j]
+            points.append(u)
+    planning = []
+    for u in points:
+        try:
+            planning.append(model.with_values(dict(zip(names, _theta(u, log).tolist(), strict=True))))
+        except InputError:  # a value the model cannot take (GMT <= 0, ...): not planned for
+            continue
+    speeds = sorted({m.speed for m in measurements})
+    return with_grid(model, common_grid(planning, speeds)) if planning else model

@@ -4,6 +4,12 @@ values in a range that reproduce the measurement, and whether they agree as the 
 Roots are bracketed by scanning ``n_scan`` equally spaced values of the range (every measurement predicted at
 once per value, batched) and refined by Brent's method on every bracket where the residual
 (model − measured) changes sign; several brackets give several roots, none gives "no solution in range".
+
+Every solve of one identification — the scanned values of every parameter and Brent's iterations — uses ONE
+frequency grid per loading condition, planned from the refined grids of the scanned models (:mod:`._grid`): the
+residual is then a smooth function of the value, not one that jitters as the refined grid moves with it. The
+scanned values of a :attr:`~seakeep_core.tuning.Parameter.stackable` parameter are solved in one stacked solve
+(:mod:`._stack`) when no executor is given.
 """
 
 from __future__ import annotations
@@ -16,10 +22,12 @@ import xarray as xr
 from scipy.optimize import brentq
 
 from ..errors import InputError
+from ._grid import common_grid, with_grid
 from ._identification import Identification, verdicts
 from ._model import TuningModel
 from ._parameters import parameter
 from ._predict import check_measurements, predict
+from ._stack import predict_many
 
 Progress = Callable[[str, int, int], None]
 
@@ -58,6 +66,26 @@ def _predictor(models, measurements, name):
         return out
 
     return f
+
+
+def _scan_stacked(models, measurements, p, grid, report, label):
+    """The scanned values of a stackable parameter: one stacked solve per loading condition (K × n)."""
+    out = np.empty((len(grid), len(measurements)))
+    for condition, model in models.items():
+        picked = [i for i, m in enumerate(measurements) if m.condition == condition]
+        if picked:
+            out[:, picked] = predict_many([p.apply(model, v) for v in grid], [measurements[i] for i in picked])
+    report(label, len(grid), len(grid))
+    return out
+
+
+def _fixed_grids(models, measurements, scanned):
+    """Each condition's model on one frequency grid planned from its scanned models (:mod:`._grid`)."""
+    out = {}
+    for condition, model in models.items():
+        speeds = sorted({m.speed for m in measurements if m.condition == condition}) or [0.0]
+        out[condition] = with_grid(model, common_grid([model, *scanned[condition]], speeds))
+    return out
 
 
 def _scan(f, grid, n, executor, report, label):
@@ -142,16 +170,25 @@ def identify(model, measurements: Sequence, parameters: Mapping[str, tuple[float
         raise InputError(f"n_scan must be >= 2, got {n_scan!r}")
     target = np.array([m.value for m in measurements])
     report = progress or (lambda *a: None)
-    names, ranges, per_parameter = [], [], []
+    names, ranges, per_parameter, scans = [], [], [], {c: [] for c in models}
+    for name, bounds in parameters.items():
+        p = parameter(name)
+        low, high = _range(name, bounds)
+        for condition, condition_model in models.items():
+            # every scanned value valid, before any solve
+            scans[condition] += [p.apply(condition_model, v) for v in np.linspace(low, high, int(n_scan))]
+    models = _fixed_grids(models, measurements, scans)
     for name, bounds in parameters.items():
         p = parameter(name)
         low, high = _range(name, bounds)
         grid = np.linspace(low, high, int(n_scan))
-        for condition_model in models.values():
-            for v in grid:
-                p.apply(condition_model, v)  # every scanned value valid, before any solve
         f = _predictor(models, measurements, name)
-        scanned = _scan(f, grid, len(measurements), executor, report, f"identify {name}")
+        label = f"identify {name}"
+        if p.stackable and executor is None and all(m.solve_options.get("omegas") is not None
+                                                    for m in models.values()):
+            scanned = _scan_stacked(models, measurements, p, grid, report, label)
+        else:
+            scanned = _scan(f, grid, len(measurements), executor, report, label)
         step = xtol if xtol is not None else 1e-10 * (high - low)
         per_parameter.append([bracketed_roots(lambda v, i=i, f=f: f(v, [i])[0], grid, scanned[:, i], target[i],
                                               step, rtol) for i in range(len(measurements))])

@@ -11,6 +11,11 @@ new model with another value (SI). Its ``category`` is seed 002's split (§ "Par
 
 What ``apply`` changes is stated per parameter in ``docs/tuning.md``: a COG or mass change changes the
 inertia and the coupling of the mass matrix; it does not re-trim or heel the ship (no equilibrium solve).
+
+Each parameter also declares what it ``enters`` (:data:`EFFECTS`). A parameter that enters only ``"mass"``
+and/or ``"damping"`` leaves the database, the restoring and the excitation unchanged: its values are
+:attr:`Parameter.stackable` and a sweep or an identification solves them together in one stacked linear solve
+(:mod:`seakeep_core.motions._stacked`); the others are solved value by value.
 """
 
 from __future__ import annotations
@@ -25,6 +30,22 @@ from ..conventions import DOFS
 from ..errors import InputError, SeakeepError
 
 CATEGORIES = ("permanent", "loading", "sea_state")
+
+#: What a parameter can enter: ``"mass"`` the rigid-body mass matrix M (inertia, COG coupling); ``"damping"`` the
+#: additional damping B_add (a fraction of critical, an Ikeda input); ``"stiffness"`` the restoring matrix C
+#: (GM); ``"hydrostatics"`` the floating condition (displaced volume, KG) that the checks and Ikeda's hull
+#: inputs are read from; ``"hydrodynamics"`` the database's A, B and excitation (speed, water depth).
+EFFECTS = ("mass", "damping", "stiffness", "hydrostatics", "hydrodynamics")
+#: Effects whose values are solved in one stacked solve (the grid, C and F are shared).
+STACKABLE = frozenset({"mass", "damping"})
+
+
+def _effects(value) -> tuple[str, ...]:
+    out = (value,) if isinstance(value, str) else tuple(value)
+    unknown = [v for v in out if v not in EFFECTS]
+    if not out or unknown:
+        raise InputError(f"Parameter.enters must name some of {', '.join(EFFECTS)}, got {value!r}")
+    return out
 
 
 @attrs.frozen
@@ -43,9 +64,10 @@ class Parameter:
         What the value is and what changing it does.
     step : float
         Smallest finite-difference step [units] (used when the base value is 0); see :func:`sweep`.
-    enters : str
-        Which term of the equations of motion it changes: ``"mass"``, ``"stiffness"``, ``"damping"``,
-        ``"hydrodynamics"`` (database, speed) — the sweep batches by it.
+    enters : tuple of str
+        What it changes (:data:`EFFECTS`: ``"mass"``, ``"damping"``, ``"stiffness"``, ``"hydrostatics"``,
+        ``"hydrodynamics"``; a single name is accepted); sweeps and identifications stack the values of a
+        parameter that enters only mass and damping (:attr:`stackable`).
     """
 
     name: str
@@ -53,9 +75,14 @@ class Parameter:
     units: str
     description: str
     step: float
-    enters: str
+    enters: tuple = attrs.field(converter=_effects)
     _get: Callable = attrs.field(eq=False, repr=False, alias="get")
     _set: Callable = attrs.field(eq=False, repr=False, alias="set")
+
+    @property
+    def stackable(self) -> bool:
+        """True when the parameter enters only M and/or B_add: its values share grid, C and F (one stacked solve)."""
+        return set(self.enters) <= STACKABLE
 
     def value(self, model) -> float:
         """The base value of this parameter in ``model`` [units]."""
@@ -240,14 +267,17 @@ def _depth_set(model, value):
 
 def _build() -> dict[str, Parameter]:
     out = [Parameter("mass", "loading", "kg", "ship mass; radii of gyration kept (inertia scales); GM kept (given, or "
-                     "the database's KM − KG), so C44 = ρg∇·GMT scales with ∇ = m/ρ", 1.0, "mass", get=_mass_get,
+                     "the database's KM − KG), so C44 = ρg∇·GMT scales with ∇ = m/ρ", 1.0,
+                     ("mass", "stiffness", "hydrostatics", "damping"), get=_mass_get,
                      set=_mass_set)]
     for axis, name in enumerate(("xcg", "ycg", "zcg")):
         note = " (a given GMT/GML moves with it: GM = KM − KG; a derived one follows the database)" \
             if name == "zcg" else " (inertia coupling only: the ship is not re-trimmed or heeled)"
         get, set_ = _cog(axis)
+        # KG moves GM (C44, C55) and Ikeda's OG = T − KG: not stackable; XCG/YCG only couple the inertia
+        effects = ("mass", "stiffness", "hydrostatics", "damping") if name == "zcg" else ("mass",)
         out.append(Parameter(name, "loading", "m", f"centre of gravity, {'xyz'[axis]} in ship axes" + note, 1e-3,
-                             "mass", get=get, set=set_))
+                             effects, get=get, set=set_))
     for axis, name in enumerate(("kxx", "kyy", "kzz")):
         get, set_ = _radius(axis)
         out.append(Parameter(name, "loading", "m", f"radius of gyration about the {'xyz'[axis]} axis through the "
@@ -256,7 +286,8 @@ def _build() -> dict[str, Parameter]:
         get, set_ = _gm(name, axis)
         out.append(Parameter(name, "loading", "m", f"solid {'transverse' if axis == 0 else 'longitudinal'} "
                              "metacentric height (the free-surface correction is subtracted); sets C44 "
-                             f"{'' if axis == 0 else '(C55) '}= ρg∇·GM", 1e-3, "stiffness", get=get, set=set_))
+                             f"{'' if axis == 0 else '(C55) '}= ρg∇·GM", 1e-3, ("stiffness", "hydrostatics"), get=get,
+                             set=set_))
     for dof in DOFS:
         get, set_ = _damping(dof)
         out.append(Parameter(f"damping_{dof}", "sea_state", "1", f"additional linear {dof} damping, fraction of "
@@ -264,9 +295,9 @@ def _build() -> dict[str, Parameter]:
     out.append(Parameter("bk_breadth", "permanent", "m", "bilge-keel height of the Ikeda damping model",
                          1e-3, "damping", get=_bk_get, set=_bk_set))
     out.append(Parameter("speed", "sea_state", "m/s", "forward speed replacing each measurement's (model.speed)",
-                         1e-3, "hydrodynamics", get=_speed_get, set=_speed_set))
+                         1e-3, ("hydrodynamics",), get=_speed_get, set=_speed_set))
     out.append(Parameter("water_depth", "loading", "m", "water depth, interpolated in a database with a depth axis",
-                         1e-2, "hydrodynamics", get=_depth_get, set=_depth_set))
+                         1e-2, ("hydrodynamics", "stiffness", "hydrostatics"), get=_depth_get, set=_depth_set))
     return {p.name: p for p in out}
 
 

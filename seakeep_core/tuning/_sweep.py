@@ -5,6 +5,12 @@
 parameter's own ``step`` when Var₀ = 0): θ = Var₀ (V(Var₀ + h) − V(Var₀ − h)) / (2h), truncation error
 O(h²) relative; where Var₀ − h is not a valid value (a damping of 0) the one-sided second-order difference
 (−3V₀ + 4V(Var₀ + h) − V(Var₀ + 2h)) / (2h) is used. ``slope`` = dV/dVar is reported too (θ = 0 when Var₀ = 0).
+
+Every model of a sweep (the base, every value, every finite-difference point) is solved on ONE frequency grid,
+planned before any solve from the refined grids of the base and the values (:mod:`._grid`), so that the
+statistic is a smooth function of the parameter and θ is not polluted by a grid that moves with the value. The
+values and finite-difference points of a :attr:`~seakeep_core.tuning.Parameter.stackable` parameter (entering
+only M or B) are solved in one stacked solve (:mod:`._stack`); the others one model at a time.
 """
 
 from __future__ import annotations
@@ -17,8 +23,10 @@ import xarray as xr
 from .._arguments import angle_argument, speed_argument
 from ..conventions import DEFAULT_DURATION
 from ..errors import InputError
+from ._grid import common_grid, with_grid
 from ._parameters import parameter
 from ._predict import grid_statistics
+from ._stack import grid_statistics_many
 from ._statistic import STATISTICS, check_statistic
 
 Progress = Callable[[str, int, int], None]
@@ -75,30 +83,44 @@ def _difference_points(model, p, relative_step):
         return base, h, "forward", [p.apply(model, base + h), p.apply(model, base + 2 * h)]
 
 
-def _evaluate(model, labels, seas, headings, speed, statistic, duration):
-    """One model's statistics (module level so that executors can ship it)."""
-    return grid_statistics(model, labels, seas, headings, speed, statistic, duration)
+def _evaluate(batch, labels, seas, headings, speed, statistic, duration):
+    """One batch's statistics (module level so that executors can ship it): stacked for several models."""
+    if len(batch) == 1:
+        return [grid_statistics(batch[0], labels, seas, headings, speed, statistic, duration)]
+    return grid_statistics_many(batch, labels, seas, headings, speed, statistic, duration)
 
 
-def _run(jobs, args, executor, progress):
+def _run(batches, args, executor, progress):
     report = progress or (lambda *a: None)
-    results = []
+    total, done, results = sum(len(b) for b in batches), 0, []
     if executor is None:
-        for k, job in enumerate(jobs):
-            results.append(_evaluate(job, *args))
-            report("sweep", k + 1, len(jobs))
+        outcomes = (_evaluate(b, *args) for b in batches)
     else:
-        futures = [executor.submit(_evaluate, job, *args) for job in jobs]
-        for k, f in enumerate(futures):
-            results.append(f.result())
-            report("sweep", k + 1, len(jobs))
+        futures = [executor.submit(_evaluate, b, *args) for b in batches]
+        outcomes = (f.result() for f in futures)
+    for batch, out in zip(batches, outcomes, strict=True):
+        results += out
+        done += len(batch)
+        report("sweep", done, total)
     return results
+
+
+def _batches(groups, stacked: bool):
+    """Models in solve batches: a stackable parameter's models together (when ``stacked``), else one by one."""
+    out = []
+    for p, models in groups:
+        if stacked and p is not None and p.stackable and len(models) > 1 and \
+                models[0].solve_options.get("omegas") is not None:
+            out.append(models)
+        else:
+            out += [[m] for m in models]
+    return out
 
 
 def sweep(model, parameters: Mapping[str, Sequence[float]], sea_states, *, responses=None, locations=None,
           ship_headings=None, speed=None, statistic: str = "p90_max", duration: float = DEFAULT_DURATION,
           relative_step: float = 0.01, executor=None, progress: Progress | None = None, ship_headings_deg=None,
-          speed_kn=None) -> xr.Dataset:
+          speed_kn=None, stacked: bool = True) -> xr.Dataset:
     """Statistics over parameter values and seed 002's sensitivity indicators.
 
     Parameters
@@ -125,10 +147,13 @@ def sweep(model, parameters: Mapping[str, Sequence[float]], sea_states, *, respo
     relative_step : float
         Finite-difference step for θ relative to the base value (default 0.01).
     executor : concurrent.futures.Executor, optional
-        Runs the parameter values in parallel (e.g. ``dask.distributed.Client(...).get_executor()``);
-        results do not depend on it.
+        Runs the solve batches in parallel (e.g. ``dask.distributed.Client(...).get_executor()``): a
+        stackable parameter's stacked solve is one task, every other model one; results do not depend on it.
     progress : callable, optional
-        ``progress("sweep", done, total)`` after each model solved.
+        ``progress("sweep", done, total)`` after each batch of models solved (``total`` models).
+    stacked : bool
+        Solve a stackable parameter's values in one stacked solve (default); ``False`` solves every model
+        alone (the same results to rounding, on the same grid).
 
     Returns
     -------
@@ -139,6 +164,7 @@ def sweep(model, parameters: Mapping[str, Sequence[float]], sea_states, *, respo
         ship_heading): 1 = largest Diff over the sea states (seed 002 Tables 3–4). Units: the statistics,
         Diff and θ are in each response's unit (coordinate ``response_units``), ``value`` and
         ``base_value`` in each parameter's (``parameter_units``), ``slope`` per unit of the parameter.
+        Attribute ``n_omega``: the size of the common frequency grid (0 when the models' own grid is used).
     """
     check_statistic(statistic)
     if not (np.isfinite(relative_step) and 0 < relative_step < 0.5):
@@ -152,16 +178,23 @@ def sweep(model, parameters: Mapping[str, Sequence[float]], sea_states, *, respo
     speed = float(speed_argument("speed", speed, speed_kn, default=0.0))
     if "speed" in parameters and model.speed is None:
         model = model.evolve(speed=speed)
-    swept, differences, jobs = [], [], [model]
+    swept, differences, groups, planned = [], [], [(None, [model])], [model]
     for name, values in parameters.items():
         p, array, models = _values(model, name, values)
         base, h, scheme, points = _difference_points(model, p, relative_step)
         swept.append((p, array))
         differences.append((base, h, scheme))
-        jobs += models + points
+        groups.append((p, models + points))
+        planned += models
+    # planned from the base and the values, not the finite-difference points: the grid (and so V) does not
+    # depend on relative_step, and those points sit within a few % of the base, whose grid resolves them
+    grid = common_grid(planned, [speed])
+    groups = [(p, [with_grid(m, grid) for m in ms]) for p, ms in groups]
     args = (labels, list(seas.values()), headings, speed, statistic, duration)
-    results = _run(jobs, args, executor, progress)
-    return _assemble(results, swept, differences, seas, labels, units, headings, statistic)
+    results = _run(_batches(groups, stacked), args, executor, progress)
+    out = _assemble(results, swept, differences, seas, labels, units, headings, statistic)
+    out.attrs["n_omega"] = 0 if grid is None else int(grid.size)
+    return out
 
 
 def _assemble(results, swept, differences, seas, labels, units, headings, statistic) -> xr.Dataset:
