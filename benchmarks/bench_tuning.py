@@ -9,6 +9,12 @@ velocity at 3 locations, statistic P90 of the 3-hour maximum (Rice). Prints the 
 plus the base and 10 finite-difference points = 46 solves, each for every heading and response at once), of the
 same sweep on a thread pool, and of the unbatched loop it replaces (one ``solve_motions`` on the raw database
 per value and ship heading, ``short_term`` per response), timed in the same run, and their ratio.
+
+Stacked solves (issue 14 §2): the same sweep with ``stacked=False`` (every model solved alone on the same
+common grid) and its ratio to the stacked sweep, whose kxx, xcg and damping_roll values (9 models each with their
+finite-difference points) are one stacked solve each; then the M/B-only parameters alone (kxx, xcg,
+damping_roll) with the shipped Ikeda roll damping linearised stochastically in the analysis' design sea state,
+stacked against value by value.
 """
 
 from __future__ import annotations
@@ -70,15 +76,34 @@ def main() -> None:
         threaded = sweep(_model(), PARAMETERS, sea, executor=pool, **kwargs)
     t_threads = time.perf_counter() - t0
     t0 = time.perf_counter()
+    alone = sweep(_model(), PARAMETERS, sea, stacked=False, **kwargs)
+    t_alone = time.perf_counter() - t0
+    t0 = time.perf_counter()
     loop = _unbatched(_model(), sea)
     t_loop = time.perf_counter() - t0
+    stackable = {k: PARAMETERS[k] for k in ("kxx", "xcg", "damping_roll")}
+    ikeda = TuningModel.from_analysis(ROOT / "examples/monohull/analysis.toml").evolve(speeds=[SPEED])
+    t0 = time.perf_counter()
+    ik_stacked = sweep(ikeda, stackable, sea, **kwargs)
+    t_ik_stacked = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    ik_alone = sweep(ikeda, stackable, sea, stacked=False, **kwargs)
+    t_ik_alone = time.perf_counter() - t0
     batched = result.statistic.transpose("parameter", "step", "sea_state", "ship_heading", "response").values.ravel()
     print(f"sweep 5 parameters x 7 values (46 solves, {len(HEADINGS_DEG)} headings x {len(LOCATIONS)} locations): "
           f"{t_sweep:.2f} s")
     print(f"  on {args.threads} threads: {t_threads:.2f} s (identical: {threaded.identical(result)})")
-    print(f"unbatched loop (solve per value and heading, 140 solves): {t_loop:.2f} s")
-    print(f"ratio unbatched / sweep: {t_loop / t_sweep:.1f}x; largest relative difference "
-          f"{np.max(np.abs(batched / loop - 1)):.2e}")
+    print(f"  value by value (stacked=False): {t_alone:.2f} s; ratio value-by-value / stacked {t_alone / t_sweep:.2f}x "
+          f"(largest relative difference {np.max(np.abs(alone.statistic.values / result.statistic.values - 1)):.1e}); "
+          f"common grid {result.attrs['n_omega']} frequencies")
+    print(f"unbatched loop (solve per value and heading, 140 solves, each value on its own refined grid): "
+          f"{t_loop:.2f} s")
+    print(f"ratio unbatched / sweep: {t_loop / t_sweep:.1f}x; largest relative difference (common grid against each "
+          f"value's own grid) {np.max(np.abs(batched / loop - 1)):.2e}")
+    print(f"Ikeda, stochastic linearisation, kxx + xcg + damping_roll (28 models): stacked {t_ik_stacked:.2f} s, "
+          f"value by value {t_ik_alone:.2f} s, ratio {t_ik_alone / t_ik_stacked:.2f}x (largest relative difference "
+          f"{np.max(np.abs(ik_alone.statistic.values / ik_stacked.statistic.values - 1)):.1e}); common grid "
+          f"{ik_stacked.attrs['n_omega']} frequencies")
 
 
 if __name__ == "__main__":

@@ -26,7 +26,17 @@ import numpy as np
 
 import seakeep_core as sk
 from seakeep_core.factories import response
-from seakeep_core.tuning import PARAMETERS, Measurement, Prior, TuningModel, estimate, identify, predict
+from seakeep_core.tuning import (
+    PARAMETERS,
+    Measurement,
+    Prior,
+    TuningModel,
+    common_grid,
+    estimate,
+    identify,
+    predict,
+    with_grid,
+)
 from seakeep_core.tuning._run import plot_posterior
 
 HERE = Path(__file__).resolve().parent
@@ -39,7 +49,7 @@ BASE_GMT = 0.71                   # m, the analysis file's
 TRUE_GMT = 0.80                   # m: the "real" ship is 0.09 m stiffer than the model
 TRUE_DAMPING = 0.08               # additional roll damping of the truth in step 4 (fraction of critical)
 RANGES = {"gmt": (0.45, 1.3), "damping_roll": (0.0, 0.3), "xcg": (52.0, 64.0)}
-TOLERANCE = 0.02                  # identified values agree within 2 % of the range (refined-grid jitter, below)
+TOLERANCE = 0.02                  # identified values agree within 2 % of the range
 
 
 def sea(hs: float, tp: float) -> sk.SeaState:
@@ -51,26 +61,31 @@ SS1, SS2 = sea(3.0, 14.0), sea(3.0, 9.8)   # seed 002: Tz 10 s (Tp ≈ 14 s) and
 
 
 def base_model(quick: bool = False) -> TuningModel:
-    """The monohull of examples/monohull/analysis.toml with the heave velocity at the tip, at 10 kn.
+    """The monohull of examples/monohull/analysis.toml with the heave velocity at the tip, at 10 kn, on the
+    refined frequency grid of the study (:func:`study_grid`).
 
-    Solved on the database's frequency grid (``refine=False``), for two reasons: (a) the refined grid moves
-    with the resonances, which jitters the statistics by about 1e-4 relative between nearby parameter values
-    (measured: V_P90 at the tip for GMT 0.7000/0.7002/0.7004/0.7010 m steps of +1.49e-4, +1.50e-4,
-    +3.3e-4 m/s against +1.46e-4 × (1, 1, 3) on the database grid), enough to move a root of a weakly
-    sensitive statistic by centimetres of GMT; (b) at forward speed the refined solve of a TuningModel
-    currently fails (its zero-speed resonance probe is asked of the database prepared at the measured
-    speeds). Truth and model use the same grid, so the conclusions are unaffected. ``quick``: Ikeda's roll
-    damping replaced by 5 % of critical, linear (one solve for all sea states), and only the wave headings
-    the measurements need.
+    ``quick``: Ikeda's roll damping replaced by 5 % of critical, linear (one solve for all sea states), and only
+    the wave headings the measurements need.
     """
-    model = TuningModel.from_analysis(ANALYSIS)
+    model = TuningModel.from_analysis(ANALYSIS)  # refine = true (the analysis' default)
     tip = response("point_velocity", point=TIP, axis="z", label="vel_z@tip")
-    model = model.evolve(responses=(*model.responses, tip), speeds=[sk.conventions.knots_to_ms(SPEED_KN)],
-                         solve_options={**model.solve_options, "refine": False})
+    model = model.evolve(responses=(*model.responses, tip), speeds=[sk.conventions.knots_to_ms(SPEED_KN)])
     if quick:
         model = model.evolve(damping=(sk.damping("linear", fraction={"heave": 0.02, "pitch": 0.02, "roll": 0.05}),),
                              linearise_in=None, headings=np.deg2rad([90.0, 120.0, 150.0]))
-    return model
+    return with_grid(model, study_grid(model))
+
+
+def study_grid(model, n: int = 5) -> np.ndarray:
+    """ONE refined ω grid [rad/s] for the whole study (truth, every identification, the joint estimate).
+
+    Planned from the refined grids of the model at ``n`` values across each range of :data:`RANGES` and at the
+    truths (``seakeep_core.tuning.common_grid``). Each identify/estimate would otherwise plan its own (one grid
+    per call); sharing one makes the synthetic truth and the model agree exactly at the true parameters.
+    """
+    planned = [model, model.with_values({"gmt": TRUE_GMT, "damping_roll": TRUE_DAMPING})]
+    planned += [model.with_values({name: v}) for name, (low, high) in RANGES.items() for v in np.linspace(low, high, n)]
+    return common_grid(planned, model.speeds)
 
 
 def measure(model, items, *, rng=None, duration: float = 10800.0) -> list[Measurement]:

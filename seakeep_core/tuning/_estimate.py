@@ -9,13 +9,13 @@ damping, radii, mass: parameters that must stay positive). The MAP minimises
 
 by Levenberg–Marquardt (``method="lm"``, Marquardt's diagonal scaling) or plain Gauss–Newton with
 step halving (``method="gn"``). The Jacobian of f in u is a central finite difference with the step
-h_j = ``step`` · s_j (``step`` = 0.05 of the prior standard deviation by default: large enough that
-the ~1e-4 relative jitter of statistics computed on a refined frequency grid, which moves with the
-resonances, does not reach the derivatives, small enough for the O(h²) truncation error; the 2p
-perturbed parameter sets of one Jacobian are evaluated as one batch). At the optimum the posterior covariance
-in u is (JᵀWJ + diag(1/s²))⁻¹ (W = diag(1/σ²); the second-derivative term of the residuals is
-neglected, exact for a linear model). Intervals are computed in u and transformed back, so those of
-log-normal parameters are asymmetric in θ (exp(ẑ ± 1.96 s_z)): the point value of such a parameter is
+h_j = ``step`` · s_j (``step`` = 0.05 of the prior standard deviation by default, small enough for the
+O(h²) truncation error; every solve uses one frequency grid planned before the first, so the forward
+model is smooth in θ and no grid jitter reaches the derivatives; the 2p perturbed parameter sets of one
+Jacobian are evaluated as one batch, one stacked solve when every parameter enters only M or B). At the
+optimum the posterior covariance in u is (JᵀWJ + diag(1/s²))⁻¹ (W = diag(1/σ²); the second-derivative
+term of the residuals is neglected, exact for a linear model). Intervals are computed in u and transformed
+back, so those of log-normal parameters are asymmetric in θ (exp(ẑ ± 1.96 s_z)): the point value of such a parameter is
 exp(ẑ), the posterior *median* of the log-normal approximation. Covariances in θ follow from the delta
 method (diag(θ) Σ_z diag(θ)); correlations are those of u.
 
