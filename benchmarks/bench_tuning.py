@@ -14,7 +14,8 @@ Stacked solves (issue 14 §2): the same sweep with ``stacked=False`` (every mode
 common grid) and its ratio to the stacked sweep, whose kxx, xcg and damping_roll values (9 models each with their
 finite-difference points) are one stacked solve each; then the M/B-only parameters alone (kxx, xcg,
 damping_roll) with the shipped Ikeda roll damping linearised stochastically in the analysis' design sea state,
-stacked against value by value.
+stacked against value by value. And the price of the common grid: the base and the 35 values solved each on its
+own refined grid (what a sweep did before one grid per sweep), against the sweep's 46 solves on the common grid.
 """
 
 from __future__ import annotations
@@ -60,6 +61,15 @@ def _unbatched(model, sea) -> np.ndarray:
     return np.array(out)
 
 
+def _own_grids(model, sea, kwargs) -> None:
+    """The base and every value solved on its own refined grid, one by one (the sweep before a common grid)."""
+    from seakeep_core.tuning._predict import grid_statistics
+
+    models = [model] + [model.with_values({n: v}) for n, values in PARAMETERS.items() for v in values]
+    for m in models:
+        grid_statistics(m, list(LOCATIONS), [sea], np.deg2rad(HEADINGS_DEG), SPEED, "p90_max", 10800.0)
+
+
 def main() -> None:
     p = argparse.ArgumentParser()
     p.add_argument("--threads", type=int, default=2)
@@ -78,6 +88,12 @@ def main() -> None:
     t0 = time.perf_counter()
     alone = sweep(_model(), PARAMETERS, sea, stacked=False, **kwargs)
     t_alone = time.perf_counter() - t0
+    own_model = _model()
+    own_model = own_model.evolve(responses=[sk.response("point_velocity", point=p, axis="z", label=k)
+                                            for k, p in LOCATIONS.items()])
+    t0 = time.perf_counter()
+    _own_grids(own_model, sea, kwargs)
+    t_own = time.perf_counter() - t0
     t0 = time.perf_counter()
     loop = _unbatched(_model(), sea)
     t_loop = time.perf_counter() - t0
@@ -96,6 +112,8 @@ def main() -> None:
     print(f"  value by value (stacked=False): {t_alone:.2f} s; ratio value-by-value / stacked {t_alone / t_sweep:.2f}x "
           f"(largest relative difference {np.max(np.abs(alone.statistic.values / result.statistic.values - 1)):.1e}); "
           f"common grid {result.attrs['n_omega']} frequencies")
+    print(f"base + 35 values each on its own refined grid, one by one (36 solves): {t_own:.2f} s "
+          f"({t_own / 36:.2f} s per solve, against {t_sweep / 46:.2f} s per model in the stacked sweep)")
     print(f"unbatched loop (solve per value and heading, 140 solves, each value on its own refined grid): "
           f"{t_loop:.2f} s")
     print(f"ratio unbatched / sweep: {t_loop / t_sweep:.1f}x; largest relative difference (common grid against each "

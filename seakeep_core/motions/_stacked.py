@@ -9,7 +9,8 @@ database, the frequency grid, the restoring and the excitation unchanged. Their 
 are stacked on a leading axis and solved by one broadcast :func:`numpy.linalg.solve`. Amplitude-dependent
 damping (Ikeda) is linearised for all K at once: the factorisation with the fixed damping (Woodbury,
 :mod:`._lowrank`) is one stacked solve, and the σ_φ̇ fixed point of :func:`._linearise.solve_fixed_point`
-iterates over the (K, heading, speed) array; an element stops moving when it meets the same relative
+iterates over the (K, heading, speed) array (each evaluation forms the roll moments value by value: element-wise
+work that stacking would only make larger in memory); an element stops moving when it meets the same relative
 tolerance as the single solve, so each value converges exactly as it would alone (values converge at
 different iterations; the converged ones are evaluated at their root again, which leaves them unchanged).
 
@@ -72,10 +73,17 @@ def solve_stacked(hydrodb, loadings, dampings, *, omegas, speeds=(0.0,), heading
     list of MotionRAO
         In the order of ``loadings``; ``info["iterations"]`` of a linearised solve is the stack's count.
     """
+    from .._arguments import SPEED_TOLERANCE, grid_argument
     from ._linearise import _sea_state_name
     from ._resonance import warn_thin_peaks
     from ._solve import _damping_array, prepare_system
 
+    # the same normalisation as solve_motions: sorted speeds, headings wrapped into [0, 2π) and sorted
+    speeds = grid_argument("speeds", np.atleast_1d(np.asarray(speeds, dtype=float)), tolerance=SPEED_TOLERANCE,
+                           unit="m/s")
+    if headings is not None:
+        headings = grid_argument("headings", np.atleast_1d(np.asarray(headings, dtype=float)), tolerance=1e-9,
+                                 unit="rad", periodic=True)
     loadings, dampings = list(loadings), [_as_models(d) for d in dampings]
     if not loadings or len(loadings) != len(dampings):
         raise InputError(f"solve_stacked needs as many damping sets as loadings (> 0), got {len(loadings)} "
@@ -160,11 +168,11 @@ def _linearise_stacked(system, views, fixed, varying, sea_state, tolerance, max_
     ratio = np.ones(shape)  # σ_φ / σ_φ̇ of the last evaluation, per value
 
     def evaluate(sigma_dot):
-        rolls = []
-        for k, lr in enumerate(lowranks):
+        m = np.empty((*shape, 2))
+        for k, lr in enumerate(lowranks):  # value by value: a (K, n_j, ω, β, U) roll array would not fit in cache
             sd = sigma_dot[k][:, None, None, :]
-            rolls.append(lr.response(sd, sd * ratio[k][:, None, None, :], dofs=[_ROLL])[..., 0])
-        m = projection.moments(np.stack(rolls)[:, None])[:, 0]  # (K, n_j, n_s, 2)
+            roll = lr.response(sd, sd * ratio[k][:, None, None, :], dofs=[_ROLL])[..., 0]
+            m[k] = projection.moments(roll[None])[0]  # (n_j, n_s, 2)
         sd = np.sqrt(np.maximum(m[..., 1], 0.0))
         ratio[...] = np.where(sd > 0, np.sqrt(np.maximum(m[..., 0], 0.0)) / np.where(sd > 0, sd, 1.0), 1.0)
         return sd

@@ -4,7 +4,8 @@ Raising GMT from 0.9 to 2.0 m moves the roll resonance from ω ≈ 0.46 to 0.68 
 dense band (0.36–0.45 rad/s, steps 0.005) into steps of 0.032 rad/s, wider than the half-power band
 2ζωn ≈ 0.04 rad/s of 3 % critical damping. Measured (23 values, beam seas, JONSWAP Hs 3 m Tp 9 s): on the
 database's grid P90 roll falls three times as GMT rises and errs up to 9.8 % against a 2901-point grid; on
-the refined grid it rises monotonically and stays within 0.6 % of it.
+the refined grid (one common grid for the sweep's values, planned from their refined grids) it rises
+monotonically and stays within 0.41 % of it (0.58 % when each value refined its own grid).
 """
 
 from __future__ import annotations
