@@ -12,7 +12,8 @@ with a known true model, then the base model is tuned to them, following seed 00
    GMT and the additional roll damping together, with uncertainty.
 
 Run:  python examples/digital_twin/digital_twin.py [--quick] [--out FOLDER]
-(about 5 min; ``--quick`` replaces Ikeda's roll damping by a linear one and uses fewer values: about 1 min).
+(about 15 min on a busy machine; ``--quick`` replaces Ikeda's roll damping by a linear one and uses fewer values:
+about 2 min).
 Figures: docs/figures/digital_twin_*.png by default.
 """
 

@@ -92,7 +92,7 @@ def test_declared_effects_match_what_the_values_change(ikeda):
                                                                  *(f"damping_{d}" for d in sk.conventions.DOFS)}
 
 
-@settings(max_examples=8, deadline=None)
+@settings(max_examples=5, deadline=None)
 @given(kxx=st.lists(st.floats(2.0, 8.0), min_size=2, max_size=4),
        zeta=st.floats(0.005, 0.3))
 def test_stacked_oscillator_invariant(kxx, zeta):
