@@ -3,11 +3,12 @@
     python benchmarks/bench_estimate.py [--threads 2]
 
 Case: the shipped monohull (examples/monohull/analysis.toml) at 10 kn with linear damping (roll 5 %, heave and
-pitch 2 % of critical), on the database's frequency grid, three parameters (GMT, additional roll damping, XCG)
-from 8 P90 measurements (crane-tip heave velocity and roll, two sea states, two headings) made at GMT 0.80 m,
-ζ 0.08. Prints the time of ``estimate`` serial and with a thread pool evaluating the 2p perturbed models of each
-Jacobian, the number of model evaluations, and the ratio of the two (same estimate required). The estimator's
-own arithmetic (the normal equations of a 3 × 3 problem) is negligible: the time is the solves of ``predict``.
+pitch 2 % of critical), on the example's refined study grid (282 frequencies), three parameters (GMT, additional
+roll damping, XCG) from 8 P90 measurements (crane-tip heave velocity and roll, two sea states, two headings) made
+at GMT 0.80 m, ζ 0.08. Prints the time of ``estimate`` serial and with a thread pool evaluating the 2p perturbed
+models of each Jacobian, the number of model evaluations, and the ratio of the two (same estimate required). The
+estimator's own arithmetic (the normal equations of a 3 × 3 problem) is negligible: the time is the solves of
+``predict``.
 """
 
 from __future__ import annotations
