@@ -33,12 +33,10 @@ import numpy as np
 from ..errors import InputError, SeakeepWarning
 from ..metocean._track import _nearest
 from ..voyage._simulate import _partitions, default_sea_models
-from ..voyage._table import UnitHsTable, period_ratio, snap_speeds
+from ..voyage._table import DEFAULT_SPREAD_STEP, UnitHsTable, period_ratio, snap_speeds
 
 #: forecast steps longer than this multiple of the median step are gaps the model will not bridge
 GAP_FACTOR = 1.5
-#: direction step [deg] of the spread partitions in the tables (and the re-check's direct path)
-DIRECTION_STEP_DEG = 5.0
 
 
 @attrs.frozen
@@ -277,7 +275,7 @@ class EdgeModel(EdgeModelBase):
 
     def __init__(self, segments: Segments, forecast, transfers, criteria, *, speeds, epoch, limit: float = 1.0,
                  sea_models: dict | None = None, imo=None, heading_step: float = np.deg2rad(2.5),
-                 n_periods: int = 48, direction_step: float = np.deg2rad(DIRECTION_STEP_DEG)):
+                 n_periods: int = 48, direction_step: float = DEFAULT_SPREAD_STEP):
         super().__init__(segments, transfers, criteria, speeds=speeds, epoch=epoch, limit=limit, imo=imo)
         self.models = {**default_sea_models(), **(sea_models or {})}
         self.forecast = forecast
@@ -315,8 +313,6 @@ class EdgeModel(EdgeModelBase):
 
     def _tables(self, heading_step: float, n_periods: int, direction_step: float) -> None:
         orders = self.orders
-        n = max(4, round(2 * np.pi / direction_step))
-        spread_grid = (np.arange(n) - n // 2) * (2 * np.pi / n)  # relative to the mean, centred on it
         self.tables, self._ratio = {}, {}
         for part, _, period_name, _ in self.parts:
             model = self.models.get(part)
@@ -333,7 +329,7 @@ class EdgeModel(EdgeModelBase):
                 self.tables[part] = UnitHsTable.build(self.transfers, spectrum=factory, spreading=model.spreading,
                                                       periods=periods, heading_step=heading_step,
                                                       speeds=self._table_speeds, orders=orders,
-                                                      direction=spread_grid)
+                                                      spread_step=direction_step)
             self._ratio[part] = ratio
 
     # -- evaluation -----------------------------------------------------------------------------------------
