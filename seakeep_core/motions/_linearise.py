@@ -19,6 +19,8 @@ from ..conventions import DOFS
 from ..errors import ConvergenceError, InputError
 
 _EPS = 1e-9  # rad/s: lower end of the σ_φ̇ bracket
+#: relative half-width of the bracket around a starting guess of σ_φ̇
+WARM = 0.05
 _ROLL = DOFS.index("roll")
 
 
@@ -66,26 +68,61 @@ class _Linearisation:
         return sd
 
 
-def solve_fixed_point(evaluate, shape, *, tolerance: float, max_iterations: int):
+def solve_fixed_point(evaluate, shape, *, tolerance: float, max_iterations: int, start=None):
     """x = F(x) with F ≥ 0 decreasing, element-wise, by the shared Illinois iteration (:mod:`._roots`).
 
     Returns ``(x, iterations, converged)``. With f(x) = F(x) − x the bracket is a = ε (f > 0 unless
-    there is no response at all) and b = F(ε) (f ≤ 0 because F(F(ε)) ≤ F(ε)).
+    there is no response at all) and b = F(ε) (f ≤ 0 because F(F(ε)) ≤ F(ε)). With ``start`` (a guess of x,
+    e.g. the root on a coarser grid) the bracket is first tried ±:data:`WARM` around it (two evaluations, as the
+    cold bracket), and the cold one used if it does not bracket every element.
     """
     from ._roots import illinois
 
-    a = np.full(shape, _EPS)
-    f_a = evaluate(a) - a
-    zero = f_a <= 0  # no response at all (e.g. roll in head seas): the root is F(ε) ≈ 0
-    b = np.maximum(f_a + a, 2 * _EPS)
-    f_b = np.minimum(evaluate(b) - b, 0.0)
+    if start is not None:
+        a = np.maximum(np.asarray(start, float) * (1 - WARM), _EPS)
+        f_a = evaluate(a) - a
+        zero = f_a <= 0
+        b = np.maximum(np.asarray(start, float) * (1 + WARM), 2 * _EPS)
+        f_b = evaluate(b) - b
+        if not np.all(zero | (f_b <= 0)) or not np.all(~zero | (a <= _EPS)):
+            return solve_fixed_point(evaluate, shape, tolerance=tolerance, max_iterations=max_iterations)
+    else:
+        a = np.full(shape, _EPS)
+        f_a = evaluate(a) - a
+        zero = f_a <= 0  # no response at all (e.g. roll in head seas): the root is F(ε) ≈ 0
+        b = np.maximum(f_a + a, 2 * _EPS)
+        f_b = np.minimum(evaluate(b) - b, 0.0)
     x, iterations, done = illinois(lambda x: evaluate(x) - x, a, f_a, b, f_b, zero | (f_b == 0),
                                    converged=lambda x, f: np.abs(f) <= tolerance * x, max_iterations=max_iterations)
     return np.where(zero, 0.0, x), iterations, done
 
 
-def linearise(system, *, fixed_damping, models, sea_state, roll_amplitude, tolerance, max_iterations, all_models):
-    """Solve with amplitude-dependent damping: at a fixed roll amplitude, or stochastically in a sea state."""
+def least_damping(system, models, roll_amplitude: float | None = None) -> np.ndarray | float:
+    """The least damping [SI] amplitude-dependent ``models`` give on ``system``'s grid in any sea state.
+
+    The stochastic linearisation's contract is damping that never decreases with the motion (its fixed point
+    is unique because of it; Ikeda's B_eq = B1 + √(8/π)σ_φ̇ B2 + 3σ_φ̇² B3 has B2, B3 ≥ 0), so the least is
+    the value at σ_φ̇ = σ_φ = ε (:data:`_EPS`, the lower end of the linearisation's bracket): e.g. Ikeda's
+    friction, lift and wave parts, without the eddy and bilge-keel parts that grow with the roll. With a
+    ``roll_amplitude`` [rad] > 0 the damping at that amplitude, which the solve will use. Broadcastable to
+    (n_w, n_h, n_s, 6, 6); 0 without models.
+    """
+    if not models:
+        return 0.0
+    if roll_amplitude is not None and roll_amplitude > 0:
+        ctx = system.context(roll_amplitude=np.asarray(float(roll_amplitude)))
+    else:
+        eps = np.full((1, 1, system.speed.size), _EPS)
+        ctx = system.context(roll_velocity_std=eps, roll_std=eps)
+    return sum(m.damping(ctx) for m in models)
+
+
+def linearise(system, *, fixed_damping, models, sea_state, roll_amplitude, tolerance, max_iterations, all_models,
+              start=None):
+    """Solve with amplitude-dependent damping: at a fixed roll amplitude, or stochastically in a sea state.
+
+    ``start`` (n_h, n_s): a guess of σ_φ̇ [rad/s] per column (the linearisation on a coarser grid).
+    """
     names = [m.name for m in all_models]
     if sea_state is None:
         if roll_amplitude is None:
@@ -101,8 +138,8 @@ def linearise(system, *, fixed_damping, models, sea_state, roll_amplitude, toler
                              info={"damping_models": names, "roll_amplitude": float(roll_amplitude)})
     lin = _Linearisation(system, fixed_damping, models, sea_state)
     shape = (system.heading.size, system.speed.size)
-    sigma, iterations, converged = solve_fixed_point(lin.evaluate, shape,
-                                                     tolerance=tolerance, max_iterations=max_iterations)
+    sigma, iterations, converged = solve_fixed_point(lin.evaluate, shape, tolerance=tolerance,
+                                                     max_iterations=max_iterations, start=start)
     if not np.all(converged):
         j, s = np.argwhere(~converged)[0]
         raise ConvergenceError(

@@ -23,7 +23,10 @@ from ..errors import SeakeepWarning
 
 #: a peak is resolved when its half-power bandwidth spans at least this many grid steps
 STEPS_PER_BANDWIDTH = 4
-#: growth factor of the graded spacing away from a peak
+#: the refinement refines a peak resolved with fewer than PLAN_MARGIN × STEPS_PER_BANDWIDTH steps, and judges peaks
+#: minor below MINOR_PEAK / PLAN_MARGIN: the damping and RAOs it plans with are estimates of those solved
+PLAN_MARGIN = 1.25
+#: growth factor of the graded spacing away from a peak (the spacing grows by GROWTH − 1 per unit distance)
 GROWTH = 1.3
 #: at most this many points are added (× the grid size)
 MAX_ADDED = 2
@@ -75,88 +78,144 @@ def _significant(values: np.ndarray) -> np.ndarray:
     return peak > NEGLIGIBLE * np.maximum(peak.max(axis=(0, 1), keepdims=True), 1e-300)
 
 
-def refined_grid(omega, heading, speed, natural_omega, damping_at, stiffness, depth, g,
-                 excited=None) -> np.ndarray:
-    """The grid ``omega`` with graded points added around every under-resolved resonance.
+def resonance_widths(omega, heading, speed, natural_omega: dict, damping, stiffness, depth: float, g: float,
+                     damping_omega=None):
+    """Every resonance with its half-power bandwidth: a list of (dof index, heading index, speed index, ω, Δω).
 
-    ``damping_at(dof, w)`` gives the known damping B_ii [SI] at |ωe| = w (radiation plus fixed models);
-    ``excited`` (n_h, n_s, 6) masks the DOFs excited at each heading and speed (default all).
+    ``damping`` (n_w, n_h, n_s, 6) is the total diagonal damping B_ii [SI] (radiation, additional, external)
+    on the wave frequencies ``damping_omega`` [rad/s] (default ``omega``), interpolated linearly in ω at each
+    root; Δω [rad/s] = 2ζωn / |dωe/dω| with ζ = B_ii ωn / (2 C_ii) (:func:`resonances` on ``omega``'s range).
     """
-    added, spacing = [], []
+    grid = omega if damping_omega is None else damping_omega
+    out = []
     for dof, h, s, root, slope in resonances(omega, heading, speed, natural_omega, depth, g):
-        if excited is not None and not excited[h, s, dof]:
-            continue
-        wn = natural_omega[DOFS[dof]]
-        width = _bandwidth(damping_at(dof, wn), stiffness[dof, dof], wn, slope)
-        step = _local_step(omega, root)
-        if width >= STEPS_PER_BANDWIDTH * step or width <= 1e-9 * wn:  # resolved, or undamped (no finite peak)
-            continue
-        h0 = width / 8.0
-        reach = max(3.0 * width, 2.0 * step)
-        k = np.arange(0, int(np.ceil(np.log(reach * (GROWTH - 1) / h0 + 1) / np.log(GROWTH))) + 1)
-        d = h0 * (GROWTH**k - 1) / (GROWTH - 1)
-        added.append(np.concatenate([root - d[1:], [root], root + d[1:]]))
-        local = h0 * GROWTH ** k  # spacing of the graded points around them
-        spacing.append(np.concatenate([local[1:], [h0], local[1:]]))
-    if not added:
-        return omega
-    x, h = np.concatenate(added), np.concatenate(spacing)
-    inside = (x > omega[0]) & (x < omega[-1])
-    order = np.argsort(x[inside])
-    x, h = x[inside][order], h[inside][order]
-    factor = 0.5
-    keep = _thin(x, factor * h)
-    while keep.size > MAX_ADDED * omega.size:  # too many resonances: coarsen every cluster alike
-        factor *= 1.5
-        keep = _thin(x, factor * h)
-    x, h = x[keep], h[keep]
-    gap = np.min(np.abs(x[:, None] - omega[None, :]), axis=1)
-    return np.union1d(omega, x[gap >= 0.5 * factor * h])
+        b = float(np.interp(root, grid, damping[:, h, s, dof]))
+        out.append((dof, h, s, root, _bandwidth(b, stiffness[dof, dof], natural_omega[DOFS[dof]], slope)))
+    return out
 
 
-def _thin(x: np.ndarray, tol: np.ndarray) -> np.ndarray:
-    """Indices of sorted ``x`` without points closer to the previously kept one than the smaller of their ``tol``."""
-    out, last, prev = [], 0.0, -np.inf
-    for i, (v, t) in enumerate(zip(x.tolist(), tol.tolist(), strict=True)):
-        if v - prev >= min(t, last) or not out:
-            out.append(i)
-            prev, last = v, t
-    return np.asarray(out, dtype=int)
+def system_widths(system, additional_damping, omega=None) -> list:
+    """:func:`resonance_widths` of a :class:`~._solve.MotionSystem` with ``additional_damping`` [SI].
 
-
-def warn_thin_peaks(system, additional_damping, xi, stacklevel: int = 4) -> None:
-    """SeakeepWarning when a resonance's half-power bandwidth spans fewer than 4 steps of the solve grid.
-
-    Uses the radiation damping and the additional damping actually used at the grid node nearest to each
-    resonance, and the system's stiffness; DOFs that do not respond at that heading and speed (roll in head
-    seas) are skipped, and so are minor peaks: where the RAO around the resonance (within a bandwidth or a grid
-    step of it) stays below :data:`MINOR_PEAK` of the DOF's largest amplitude at that speed over all headings
-    (e.g. the roll peak of the overtaking encounter root in waves of λ/L ≈ 0.08, 2 % of the beam-sea peak).
-    ``xi`` (w, h, s, 6) are the RAOs solved.
+    The natural frequencies of heave, roll and pitch (external springs included, held DOFs excluded), and the
+    damping of the system's radiation and restraints plus ``additional_damping`` (broadcastable to
+    (n_w, n_h, n_s, 6, 6) on ``system.omega``) at each root; the roots on ``omega``'s range (default the
+    system's grid).
     """
     from ._solve import natural_periods
 
     periods = natural_periods(system.loading, system.db_speed, stiffness=system.stiffness,
                               held=system.restraints.held)
     natural = {k: 2 * np.pi / v for k, v in periods.items() if k in _OSCILLATING and np.isfinite(v)}
-    b_add = np.broadcast_to(additional_damping, (*system.omega_e.shape, 6, 6))
-    worst = None
+    if not natural:
+        return []
+    total = system.radiation_damping + additional_damping + system.restraints.damping
+    diagonal = np.diagonal(np.broadcast_to(total, system.radiation_damping.shape), axis1=-2, axis2=-1)
+    return resonance_widths(system.omega if omega is None else omega, system.heading, system.speed, natural,
+                            diagonal, system.stiffness, system.db.water_depth, system.db.g,
+                            damping_omega=system.omega)
+
+
+def major_resonances(widths, omega, xi, minor: float = MINOR_PEAK, left_on=None) -> list:
+    """The resonances of ``widths`` (:func:`resonance_widths`) whose peak may matter in the RAOs ``xi`` on ``omega``.
+
+    ``xi`` (n_w, n_h, n_s, 6) are RAOs solved on ``omega`` [rad/s]. A resonance is left out when its DOF does not
+    respond at that heading and speed (below :data:`NEGLIGIBLE` of its largest value: roll in head seas) or when
+    its peak is minor: below ``minor`` of the DOF's largest amplitude at that speed over all headings.
+    The peak is bounded from the grid by the largest |ξ| within max(Δω, δ) of the root (δ the local step) times
+    √(1 + (δ/Δω)²), the factor by which a grid point δ/2 from the top of a resonance peak of half-power bandwidth
+    Δω (|ξ|² ∝ 1/((ω − ω0)² + (Δω/2)²)) can lie below it; so a thin peak between coarse grid points is not
+    taken for a minor one. With ``left_on`` (a grid [rad/s] the resonance would be left on if not refined) the
+    bound is multiplied by the same factor for that grid's step: the peak is minor only if the test would also
+    find it minor on a solve on ``left_on`` (what the refinement plans with: the thin-peak warning after the solve
+    must agree).
+    """
     responds = _significant(xi)
     largest = np.abs(xi).max(axis=(0, 1))  # (s, 6): each DOF's largest amplitude at each speed
-    for dof, h, s, root, slope in resonances(system.omega, system.heading, system.speed, natural,
-                                             system.db.water_depth, system.db.g):
+    out = []
+    for dof, h, s, root, width in widths:
         if not responds[h, s, dof]:
             continue
-        i = int(np.argmin(np.abs(system.omega - root)))
-        b = system.radiation_damping[i, h, s, dof, dof] + b_add[i, h, s, dof, dof] + \
-            system.restraints.damping[dof, dof]
-        wn = natural[DOFS[dof]]
-        width = _bandwidth(b, system.stiffness[dof, dof], wn, slope)
-        step = _local_step(system.omega, root)
-        steps = width / step
-        near = np.abs(system.omega - root) <= max(width, step)
-        if np.abs(xi[near, h, s, dof]).max(initial=0.0) < MINOR_PEAK * largest[s, dof]:
+        step = _local_step(omega, root)
+        near = np.abs(omega - root) <= max(width, step)
+        top = np.abs(xi[near, h, s, dof]).max(initial=0.0)
+        if width <= 0:
+            out.append((dof, h, s, root, width))
             continue
+        bound = top * np.sqrt(1.0 + (step / width) ** 2)
+        if left_on is not None:
+            bound *= np.sqrt(1.0 + (_local_step(left_on, root) / width) ** 2)
+        if bound >= minor * largest[s, dof]:
+            out.append((dof, h, s, root, width))
+    return out
+
+
+def refined_grid(omega, widths, excited=None) -> np.ndarray:
+    """The grid ``omega`` with points added inside its intervals around every under-resolved resonance.
+
+    ``widths`` are the resonances with their half-power bandwidths Δω (:func:`resonance_widths`), from the
+    damping the grid is planned with; ``excited`` (n_h, n_s, 6) masks the DOFs excited at each heading and speed
+    (default all). A resonance whose band spans fewer than :data:`PLAN_MARGIN` × :data:`STEPS_PER_BANDWIDTH`
+    steps of ``omega`` asks for a local spacing of Δω / (PLAN_MARGIN × STEPS_PER_BANDWIDTH) across its band,
+    growing by :data:`GROWTH` − 1 per unit distance beyond it (geometric grading back to the grid's step);
+    where several ask, the finest wins. Each interval of ``omega`` is split into n equal parts of the integral
+    of 1/spacing (equidistribution: every part holds at most one required spacing), so the grid's own points
+    are kept and overlapping resonances (48 headings × 3 speeds of encounter roots) share their points. Beyond
+    :data:`MAX_ADDED` × the grid size the required spacing is widened alike everywhere until the points fit.
+    """
+    roots, bands = [], []
+    for dof, h, s, root, width in widths:
+        if excited is not None and not excited[h, s, dof]:
+            continue
+        if width >= PLAN_MARGIN * STEPS_PER_BANDWIDTH * _local_step(omega, root) or width <= 1e-9 * root:
+            continue  # resolved, or undamped (no finite peak)
+        roots.append(root)
+        bands.append(width)
+    if not roots:
+        return omega
+    key = np.unique(np.round(np.column_stack([roots, bands]), 12), axis=0)  # port and starboard roots coincide
+    roots, bands = key[:, 0], key[:, 1]
+    h0 = bands / (PLAN_MARGIN * STEPS_PER_BANDWIDTH)
+    # where the required spacing varies: the bands and their graded flanks (out to the grid's step), and the grid
+    k = np.arange(0, 40)
+    flank = (bands / 2)[:, None] + h0[:, None] * (GROWTH ** k[None, :] - 1) / (GROWTH - 1)
+    inner = roots[:, None] + bands[:, None] * np.linspace(-0.5, 0.5, 9)[None, :]
+    uniform = (omega[:-1, None] + np.diff(omega)[:, None] * np.linspace(0.0, 1.0, 9)[None, :]).ravel()
+    x = np.concatenate([uniform, inner.ravel(), (roots[:, None] - flank).ravel(), (roots[:, None] + flank).ravel()])
+    x = np.unique(x[(x >= omega[0]) & (x <= omega[-1])])
+    spacing = np.full(x.size, np.inf)
+    for r, b, h in zip(roots, bands, h0, strict=True):
+        np.minimum(spacing, h + (GROWTH - 1) * np.maximum(np.abs(x - r) - b / 2, 0.0), out=spacing)
+    density = 1.0 / spacing
+    cum = np.concatenate([[0.0], np.cumsum(0.5 * (density[1:] + density[:-1]) * np.diff(x))])
+    ends = np.interp(omega, x, cum)
+    parts = np.diff(ends)  # ∫ 1/spacing over each interval of the grid
+    factor = 1.0
+    while True:
+        n = np.maximum(np.ceil(parts / factor - 1e-9), 1).astype(int)
+        if (n - 1).sum() <= MAX_ADDED * omega.size:
+            break
+        factor *= 1.25
+    i = np.repeat(np.arange(n.size), n - 1)
+    j = np.concatenate([np.arange(1, m) for m in n]) if i.size else np.zeros(0)
+    targets = ends[i] + (ends[i + 1] - ends[i]) * j / n[i]
+    return np.union1d(omega, np.interp(targets, cum, x))
+
+
+def warn_thin_peaks(system, additional_damping, xi, stacklevel: int = 4) -> None:
+    """SeakeepWarning when a resonance's half-power bandwidth spans fewer than 4 steps of the solve grid.
+
+    The bandwidths are those the refinement plans with (:func:`resonance_widths`), from the damping actually
+    used: ``system``'s radiation and external damping plus ``additional_damping`` (fixed and linearised models),
+    interpolated at each resonance, and the system's stiffness. Resonances that do not matter are skipped as by
+    :func:`major_resonances`: DOFs that do not respond at that heading and speed (roll in head seas), and minor
+    peaks, below :data:`MINOR_PEAK` of the DOF's largest amplitude at that speed over all headings (e.g. the
+    roll peak of the overtaking encounter root in waves of λ/L ≈ 0.08, 2 % of the beam-sea peak).
+    ``xi`` (w, h, s, 6) are the RAOs solved.
+    """
+    worst = None
+    for dof, h, s, root, width in major_resonances(system_widths(system, additional_damping), system.omega, xi):
+        steps = width / _local_step(system.omega, root)
         if steps < STEPS_PER_BANDWIDTH and (worst is None or steps < worst[0]):
             worst = (steps, DOFS[dof], root, system.heading[h], system.speed[s], width)
     if worst is not None:

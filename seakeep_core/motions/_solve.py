@@ -67,17 +67,19 @@ def natural_periods(loading, db, speed_index: int = 0, stiffness=None, held=()) 
 class MotionSystem:
     """The assembled equations of motion on one (ω, β, U) grid; solved repeatedly by damping loops.
 
-    Build with :meth:`assemble`; :meth:`solve` takes the additional damping and returns RAOs.
+    Build with :meth:`assemble`; :meth:`solve` takes the additional damping and returns RAOs. ``db_speed``: the
+    database already at ``speed`` (``database_at_speeds``), when known.
     """
 
-    def __init__(self, db, loading, omega, heading, speed, speed_method="stf", restraints=None):
+    def __init__(self, db, loading, omega, heading, speed, speed_method="stf", restraints=None, db_speed=None):
         from ._restraints import Restraints
 
         self.db = db
         self.loading = loading
         self.restraints = Restraints() if restraints is None else restraints
         self.omega, self.heading, self.speed = omega, heading, speed
-        dbs = database_at_speeds(db, speed, speed_method)
+        self.speed_method = speed_method
+        dbs = database_at_speeds(db, speed, speed_method) if db_speed is None else db_speed
         self.db_speed = dbs
         rho, g, depth = db.rho, db.g, db.water_depth
         we = encounter_frequency(omega[:, None, None], heading[None, :, None], speed[None, None, :], depth, g)
@@ -89,6 +91,11 @@ class MotionSystem:
         if np.linalg.matrix_rank(self.mass) < 6 or np.any(np.linalg.eigvalsh(self.mass) <= 0):
             raise InputError(f"{loading.name}: the 6×6 mass matrix is not positive definite; check mass, "
                              "radii of gyration and inertia")
+
+    def on_grid(self, omega) -> MotionSystem:
+        """The same equations of motion assembled on the wave frequencies ``omega`` [rad/s]."""
+        return MotionSystem(self.db, self.loading, omega, self.heading, self.speed, self.speed_method,
+                            self.restraints, db_speed=self.db_speed)
 
     def _stiffness(self, loading, db) -> np.ndarray:
         """Restoring plus external stiffness; a DOF held or sprung need not be hydrostatically stable."""
@@ -256,12 +263,14 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
                                  unit="rad", periodic=True)
     roll_amplitude = None if roll_amplitude is None and roll_amplitude_deg is None else \
         angle_argument("roll_amplitude", roll_amplitude, roll_amplitude_deg)
+    models = _as_models(damping)
+    two_pass = refine and omegas is None and sea_state is not None and any(m.amplitude_dependent for m in models)
     system, fixed, varying, b_fixed = prepare_system(
         hydrodb, loading, damping=damping, speeds=speeds, headings=headings, omegas=omegas,
         speed_method=speed_method, restraints={"restrained": restrained, "external_stiffness": external_stiffness,
                                                "external_damping": external_damping,
-                                               "external_point": external_point}, refine=refine, checks=checks)
-    models = _as_models(damping)
+                                               "external_point": external_point}, refine=refine and not two_pass,
+        checks=checks, roll_amplitude=roll_amplitude if sea_state is None else None)
     if not varying:
         xi = system.solve(b_fixed)
         rao = system.to_rao(xi, damping=_damping_array(system, b_fixed) if fixed else None,
@@ -269,9 +278,18 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
     else:
         from ._linearise import linearise
 
-        rao = linearise(system, fixed_damping=b_fixed, models=varying, sea_state=sea_state,
-                        roll_amplitude=roll_amplitude, tolerance=tolerance, max_iterations=max_iterations,
-                        all_models=models)
+        def solve(system, b_fixed, start=None):
+            return linearise(system, fixed_damping=b_fixed, models=varying, sea_state=sea_state,
+                             roll_amplitude=roll_amplitude, tolerance=tolerance, max_iterations=max_iterations,
+                             all_models=models, start=start)
+
+        rao = solve(system, b_fixed)
+        if two_pass:  # planned with the damping linearised in this sea state on the database's grid
+            omega = planned_grid(system, rao.damping.values, system.omega, rao.data.values)
+            if omega.size > system.omega.size:
+                system = system.on_grid(omega)
+                b_fixed = fixed_damping(system, fixed)
+                rao = solve(system, b_fixed, start=rao.info["roll_velocity_std"])
     from ._resonance import warn_thin_peaks
 
     warn_thin_peaks(system, rao.damping.values if rao.damping is not None else b_fixed, rao.data.values,
@@ -281,7 +299,7 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
 
 def prepare_system(hydrodb, loading, *, damping=(), speeds=(0.0,), headings=None, omegas=None,
                    speed_method: str = "stf", restraints: dict | None = None, refine: bool = True,
-                   checks: PhysicalChecks | None = None):
+                   checks: PhysicalChecks | None = None, roll_amplitude: float | None = None):
     """Check the inputs of :func:`solve_motions` and assemble the equations of motion.
 
     Returns ``(system, fixed_models, varying_models, fixed_damping)``: the :class:`MotionSystem`, the
@@ -322,31 +340,41 @@ def prepare_system(hydrodb, loading, *, damping=(), speeds=(0.0,), headings=None
         checks.enforce_speeds(speeds, db)
     fixed = [m for m in models if not m.amplitude_dependent]
     varying = [m for m in models if m.amplitude_dependent]
-    if refine and omegas is None:
-        omega = _refined(db, loading, omega, heading, speeds, speed_method, held, fixed)
     system = MotionSystem(db, loading, omega, heading, speeds, speed_method, held)
-    b_fixed = sum((m.damping(system.context()) for m in fixed), np.zeros((1, 1, 1, 6, 6)))
-    return system, fixed, varying, b_fixed
+    if refine and omegas is None:  # planned with the least damping of any sea state (or at roll_amplitude)
+        from ._linearise import least_damping
+
+        plan = fixed_damping(system, fixed) + least_damping(system, varying, roll_amplitude)
+        refined = planned_grid(system, plan, omega, system.solve(plan))
+        if refined.size > omega.size:
+            system = system.on_grid(refined)
+    return system, fixed, varying, fixed_damping(system, fixed)
 
 
-def _refined(db, loading, omega, heading, speeds, speed_method, restraints, fixed) -> np.ndarray:
-    """The grid refined around resonances, from the damping known before the solve (zero-speed probe)."""
-    from ._resonance import refined_grid
+def fixed_damping(system: MotionSystem, models) -> np.ndarray:
+    """The damping [SI] of amplitude-independent ``models`` on ``system``'s grid, broadcastable to its shape."""
+    return sum((m.damping(system.context()) for m in models), np.zeros((1, 1, 1, 6, 6)))
 
-    probe = MotionSystem(db, loading, omega, heading[:1], np.array([0.0]), speed_method, restraints)  # A, B, C
-    periods = natural_periods(loading, probe.db_speed, stiffness=probe.stiffness, held=restraints.held)
-    natural = {k: 2 * np.pi / v for k, v in periods.items() if np.isfinite(v)}
-    if not natural:
-        return omega
-    b = probe.radiation_damping[:, 0, 0] + restraints.damping + \
-        sum((m.damping(probe.context())[:, 0, 0] for m in fixed), np.zeros((1, 6, 6)))
 
-    def damping_at(dof, w):
-        return float(np.interp(w, omega, b[:, dof, dof]))
+def planned_grid(system: MotionSystem, additional_damping, omega, xi=None) -> np.ndarray:
+    """``omega`` [rad/s] refined around every resonance that ``system``'s damping leaves under-resolved.
 
-    excited = np.broadcast_to(_excited(probe.db_speed, heading)[:, None], (heading.size, np.size(speeds), 6))
-    return refined_grid(omega, heading, speeds, natural, damping_at, probe.stiffness, db.water_depth, db.g,
-                        excited=excited)
+    Each resonance's half-power bandwidth is that of ``system``'s radiation and external damping plus
+    ``additional_damping`` (broadcastable to (n_w, n_h, n_s, 6, 6) on ``system.omega``) at the root, for the
+    heading and speed of the root (:func:`._resonance.resonance_widths`); see :func:`._resonance.refined_grid`.
+    With ``xi`` (the RAOs solved on ``system`` with that damping) only the resonances whose peak may matter
+    (:func:`._resonance.major_resonances`, the thin-peak warning's test) are refined; without, those of every
+    DOF the waves excite at that heading.
+    """
+    from ._resonance import MINOR_PEAK, PLAN_MARGIN, major_resonances, refined_grid, system_widths
+
+    widths = system_widths(system, additional_damping, omega)
+    if xi is not None:
+        major = major_resonances(widths, system.omega, xi, minor=MINOR_PEAK / PLAN_MARGIN, left_on=omega)
+        return refined_grid(omega, major)
+    excited = np.broadcast_to(_excited(system.db_speed, system.heading)[:, None],
+                              (system.heading.size, system.speed.size, 6))
+    return refined_grid(omega, widths, excited=excited)
 
 
 def _excited(db, heading) -> np.ndarray:
