@@ -26,6 +26,8 @@ STEPS_PER_BANDWIDTH = 4
 #: the refinement refines a peak resolved with fewer than PLAN_MARGIN × STEPS_PER_BANDWIDTH steps, and judges peaks
 #: minor below MINOR_PEAK / PLAN_MARGIN: the damping and RAOs it plans with are estimates of those solved
 PLAN_MARGIN = 1.25
+#: relative tolerance of the stochastic linearisation on the database's grid that the second plan is made with
+PLAN_TOLERANCE = 1e-2
 #: growth factor of the graded spacing away from a peak (the spacing grows by GROWTH − 1 per unit distance)
 GROWTH = 1.3
 #: at most this many points are added (× the grid size)

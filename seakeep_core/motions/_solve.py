@@ -278,18 +278,22 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
     else:
         from ._linearise import linearise
 
-        def solve(system, b_fixed, start=None):
+        def solve(system, b_fixed, start=None, tolerance=tolerance):
             return linearise(system, fixed_damping=b_fixed, models=varying, sea_state=sea_state,
                              roll_amplitude=roll_amplitude, tolerance=tolerance, max_iterations=max_iterations,
                              all_models=models, start=start)
 
-        rao = solve(system, b_fixed)
-        if two_pass:  # planned with the damping linearised in this sea state on the database's grid
-            omega = planned_grid(system, rao.damping.values, system.omega, rao.data.values)
+        if not two_pass:
+            rao = solve(system, b_fixed)
+        else:  # linearised on the database's grid (σ_φ̇ to 1 %), planned again with that damping, solved there
+            from ._resonance import PLAN_TOLERANCE
+
+            first = solve(system, b_fixed, tolerance=max(tolerance, PLAN_TOLERANCE))
+            omega = planned_grid(system, first.damping.values, system.omega, first.data.values)
             if omega.size > system.omega.size:
                 system = system.on_grid(omega)
                 b_fixed = fixed_damping(system, fixed)
-                rao = solve(system, b_fixed, start=rao.info["roll_velocity_std"])
+            rao = solve(system, b_fixed, start=first.info["roll_velocity_std"])
     from ._resonance import warn_thin_peaks
 
     warn_thin_peaks(system, rao.damping.values if rao.damping is not None else b_fixed, rao.data.values,

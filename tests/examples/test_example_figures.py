@@ -3,10 +3,8 @@
 Runs ``seakeep run examples/monohull/analysis.toml`` once (the README quick start) through the CLI and
 opens each PNG back: its size must be a report figure's (6–12 inches wide at the figures' 110 dpi,
 at most 1400 px high) and it must have content (pixel standard deviation > 0.05 and ≥ 1 % non-white
-pixels). Warnings: the database covers ω ≤ 3 rad/s, so the only one left is the spectral tail of the
-example's sea states above 3 rad/s (0.41 % of their variance against the statistics kernel's 0.1 %
-tolerance), printed once at the end; anything else (coverage of the limiting-Hs spectra, forward-speed
-approximations, the roll resonance) must not appear.
+pixels). Warnings: none may appear (spectral tail, coverage of the limiting-Hs spectra, forward-speed
+approximations, thin resonance peaks).
 """
 
 from __future__ import annotations
@@ -37,21 +35,18 @@ def example_run(tmp_path_factory):
     return code, out, err.getvalue()
 
 
-def test_example_runs_with_only_the_known_warnings(example_run):
-    """The shipped example prints exactly one known warning, grouped at the end (issue 9 §5 wants none).
+def test_example_runs_with_zero_warnings(example_run):
+    """The shipped example prints no warning at all (issue 9 §5). The CLI records every warning with the filter
+    "always" and prints them grouped at the end of stderr, so an empty stderr means none was raised.
 
     The spectral-tail warning is gone honestly: the kernel bounds each response's missed variance by
     |H(ω_max)|² × the wave variance above ω_max (docs/statistics.md) and the example states its accepted
-    response coverage (relative motion, which tends to the wave elevation, may miss 0.64 % of its variance in
-    'sea and swell'). The peak of the overtaking encounter root at ω ≈ 2.55 rad/s (30°, 10 kn) is 2 % of the
-    roll peak and no longer warned about (MINOR_PEAK). Left: the roll peak of that root at 52.5°, 10 kn
-    (ω ≈ 2.65 rad/s, 11 % of the roll peak), which the point budget of the refinement does not resolve."""
+    response coverage. The thin-peak warning is gone because the refinement plans with the damping the solve
+    uses (docs/motions.md): the roll peak of the overtaking root at 52.5°, 10 kn (ω ≈ 2.65 rad/s, 11 % of the roll
+    peak), which the radiation-only plan left at 0.89 steps per half-power band, now spans at least 4."""
     code, _, err = example_run
     assert code == 0, err
-    lines = err.strip().splitlines()
-    assert lines[0] == "seakeep: 1 warning:", err
-    assert len(lines) == 2, err
-    assert "roll resonance" in lines[1] and "heading 52.5°" in lines[1] and "fewer than 4" in lines[1]
+    assert err.strip() == "", err
 
 
 def test_example_writes_every_figure(example_run):

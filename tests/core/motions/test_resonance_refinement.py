@@ -10,21 +10,23 @@ import xarray as xr
 
 import seakeep_core as sk
 from seakeep_core.conventions import encounter_frequency
-from seakeep_core.motions._resonance import resonances
+from seakeep_core.motions._resonance import STEPS_PER_BANDWIDTH, resonances
 
 I44, A44, C44, F44 = 2.0e7, 4.0e6, 3.0e7, 1.0e6
 B44 = 2 * 0.01 * np.sqrt(C44 * (I44 + A44))  # 1 % of critical: half-power bandwidth 0.022 rad/s
 
 
-def _db(omega):
-    """Roll-only analytic case: constant A, B, F, so any grid's database is exact at every frequency."""
+def _db(omega, b44=B44):
+    """Roll-only analytic case: constant A, B, F, so any grid's database is exact at every frequency.
+
+    ``b44``: the roll radiation damping [N·m·s/rad] (default 1 % of critical)."""
     heading = np.deg2rad(np.arange(0, 360, 45.0))
     force = np.zeros((omega.size, heading.size, 6), complex)
     force[..., 3] = F44 * np.round(np.sin(heading), 12)[None, :]
     force[..., 2] = 1e5
     ds = sk.build_dataset(omega=omega, heading=heading,
                           added_mass=np.broadcast_to(np.diag([1e4, 1e4, 1e5, A44, 1e8, 1e8]), (omega.size, 6, 6)),
-                          radiation_damping=np.broadcast_to(np.diag([1e3, 1e3, 1e5, B44, 1e7, 1e7]),
+                          radiation_damping=np.broadcast_to(np.diag([1e3, 1e3, 1e5, b44, 1e7, 1e7]),
                                                             (omega.size, 6, 6)),
                           excitation=force, hydrostatic_stiffness=np.diag([0, 0, 1e6, 0, 0, 0]), rho=1025.0,
                           g=9.81, displacement_volume=1e5 / 1025, source={"engine": "test"})
@@ -114,3 +116,84 @@ def test_heading_outside_a_single_heading_database_is_a_clear_error(refine):
     assert np.all(np.isfinite(rao.data.values))
     with pytest.raises(sk.HydroDBError, match=r"single wave heading 0°.*excitation at 90°"):
         sk.solve_motions(one, _loading(), headings=[np.pi / 2], refine=refine)
+
+
+B_CRITICAL = 2 * np.sqrt(C44 * (I44 + A44))
+WN = np.sqrt(C44 / (I44 + A44))
+
+
+def _steps_at_resonance(omega, zeta):
+    """Steps of ``omega`` per half-power band Δω = 2ζωn of the oscillator (zero speed: dωe/dω = 1), at ωn."""
+    i = int(np.clip(np.searchsorted(omega, WN), 1, omega.size - 1))
+    return 2 * zeta * WN / (omega[i] - omega[i - 1])
+
+
+def test_large_viscous_damping_plans_fewer_points_and_still_resolves_the_band():
+    """Source: the 1-DOF oscillator with constant coefficients, whose half-power bandwidth is exactly
+    Δω = 2ζωn, ζ = (B44 + B_visc) / (2√(C44 (I44 + A44))). With radiation at 0.01 % of critical and a viscous
+    ``linear`` damping of 5 % the planned grid spans the band with ≥ STEPS_PER_BANDWIDTH (4) steps, and adds at most
+    a third of the points the radiation-only plan adds (measured: 9 against 50); its roll RMS in a long-crested
+    beam sea at the resonance agrees with a 4001-point grid within 0.5 %."""
+    lc = _loading()
+    thin = 1e-4 * B_CRITICAL
+    viscous = sk.damping("linear", fraction={"roll": 0.05})
+    planned = sk.solve_motions(_db(COARSE, thin), lc, damping=viscous)
+    radiation_only = sk.solve_motions(_db(COARSE, thin), lc)
+    zeta = 1e-4 + 0.05
+    assert _steps_at_resonance(COARSE, zeta) < STEPS_PER_BANDWIDTH  # the database's grid alone is too coarse
+    assert _steps_at_resonance(planned.omega, zeta) >= STEPS_PER_BANDWIDTH
+    assert _steps_at_resonance(radiation_only.omega, 1e-4) >= STEPS_PER_BANDWIDTH
+    added, added_radiation = planned.omega.size - COARSE.size, radiation_only.omega.size - COARSE.size
+    assert 0 < added <= added_radiation / 3
+    fine = sk.solve_motions(_db(np.linspace(0.2, 2.0, 4001), thin), lc, damping=viscous, refine=False)
+    sea = sk.SeaState.from_components([(sk.spectrum("jonswap", hs=2.0, tp=2 * np.pi / WN), np.pi / 2, None)],
+                                      omega=np.linspace(0.2, 2.0, 4001))
+    assert _roll_std(planned, sea) == pytest.approx(_roll_std(fine, sea), rel=5e-3)
+
+
+def _beam_sea():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", sk.SeakeepWarning)  # 92 % of the JONSWAP's variance in 0.2–2 rad/s
+        return sk.SeaState.from_components([(sk.spectrum("jonswap", hs=2.0, tp=2 * np.pi / WN), np.pi / 2, None)],
+                                           omega=np.linspace(0.2, 2.0, 4001))
+
+
+def test_second_pass_plans_with_the_linearised_damping():
+    """Source: the 1-DOF oscillator, with quadratic roll damping B2 φ̇|φ̇| (B1 = 0) stochastically linearised in a
+    beam sea: B_eq = √(8/π) σ_φ̇ B2 (Roberts & Spanos 1990). The grid solved on is planned with the damping
+    linearised on the database's grid: its half-power band with the damping the solve returns (ζ ≈ 0.044 at the
+    resonance, 2 steps of the database's grid) spans ≥ 4 steps (measured 7.9), it has fewer points than the plan
+    with B1 = 0, the least damping of any sea state, which is radiation only (47 against 55), the solve does not
+    warn, and the linearised roll std agrees with the linearisation on a 4001-point grid within 0.5 % (measured
+    0.23 %)."""
+    lc = _loading()
+    quadratic = sk.damping("quadratic", quadratic=1e7)
+    sea = _beam_sea()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", sk.SeakeepWarning)
+        rao = sk.solve_motions(_db(COARSE), lc, damping=quadratic, sea_state=sea)
+    beam = int(np.argmin(np.abs(rao.heading - np.pi / 2)))
+    b_eq = np.interp(WN, rao.omega, rao.damping.values[:, beam, 0, 3, 3])
+    zeta = (B44 + b_eq) / B_CRITICAL
+    assert zeta > 0.03 and _steps_at_resonance(COARSE, zeta) < STEPS_PER_BANDWIDTH
+    assert _steps_at_resonance(rao.omega, zeta) >= STEPS_PER_BANDWIDTH
+    assert rao.omega.size < sk.solve_motions(_db(COARSE), lc).omega.size
+    fine = sk.solve_motions(_db(np.linspace(0.2, 2.0, 4001)), lc, damping=quadratic, sea_state=sea, refine=False)
+    assert rao.info["roll_std"][beam, 0] == pytest.approx(fine.info["roll_std"][beam, 0], rel=5e-3)
+
+
+def test_thin_peak_warning_judges_with_the_linearised_damping():
+    """On the database's grid (refine=False, 0.05 rad/s steps) the radiation-only band (ζ = 0.01, Δω = 0.022 rad/s)
+    spans 0.45 steps: the solve warns. With quadratic damping linearised in the beam sea to ζ ≈ 0.5 (B2 = 1e9) the
+    band the solve actually has spans ≈ 22 steps: no warning; with B2 = 1e6 (ζ ≈ 0.015, 0.67 steps) it still warns — the
+    warning uses the damping returned in ``rao.damping``, not the radiation damping alone."""
+    lc, sea = _loading(), _beam_sea()
+    with pytest.warns(sk.SeakeepWarning, match="half-power bandwidth"):
+        sk.solve_motions(_db(COARSE), lc, refine=False)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", sk.SeakeepWarning)
+        sk.solve_motions(_db(COARSE), lc, damping=sk.damping("quadratic", quadratic=1e9), sea_state=sea,
+                         refine=False)
+    with pytest.warns(sk.SeakeepWarning, match="roll resonance .* half-power bandwidth"):
+        sk.solve_motions(_db(COARSE), lc, damping=sk.damping("quadratic", quadratic=1e6), sea_state=sea,
+                         refine=False)
