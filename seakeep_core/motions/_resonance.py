@@ -1,15 +1,21 @@
 """Resonances resolved by the solve grid: refine ω around each natural frequency, warn when a peak is thin.
 
-A database's frequency grid (60 points, 0.03 rad/s steps) under-resolves a lightly damped roll peak, whose
-half-power bandwidth is Δωe = 2ζωn with ζ = B ωn / (2C) (B radiation plus additional damping, C the
-stiffness). For every DOF with a natural frequency ωn and every heading and speed, the wave frequencies
-where |ωe(ω)| = ωn (at forward speed in following seas up to three) are the resonances; around each one
-that the grid resolves with fewer than :data:`STEPS_PER_BANDWIDTH` steps, points are added with graded
-spacing, from Δω/8 at the peak (Δω = Δωe / |dωe/dω|) growing by :data:`GROWTH` out to max(3Δω, two grid
-steps). A, B and the excitation are interpolated onto the new points as for any solve grid. The estimate
-uses only the damping known before the solve (radiation and fixed models); amplitude-dependent damping
-widens the peak, so the refinement errs on the fine side. After the solve, :func:`warn_thin_peaks` checks
-every resonance with the damping actually used.
+A database's frequency grid (95 points, 0.03 rad/s steps for the shipped monohull) under-resolves a lightly
+damped roll peak, whose half-power bandwidth is Δωe = 2ζωn with ζ = B ωn / (2C) (B the total damping, C the
+stiffness). For every DOF with a natural frequency ωn and every heading and speed, the wave frequencies where
+|ωe(ω)| = ωn (at forward speed in following seas up to three) are the resonances, each with its bandwidth in wave
+frequency Δω = Δωe / |dωe/dω| from the damping at that root, heading and speed (:func:`resonance_widths`).
+Those that matter (:func:`major_resonances`: the DOF responds there and the peak is not minor) and that the grid
+resolves with fewer than :data:`PLAN_MARGIN` × :data:`STEPS_PER_BANDWIDTH` steps get points inside the grid's
+intervals, spaced Δω / 5 across the band and graded back to the grid's step (:func:`refined_grid`). A, B and the
+excitation are interpolated onto the new points as for any solve grid.
+
+The damping planned with (docs/motions.md): by :func:`~._solve.prepare_system` (every solve, the self-consistent
+limits) the radiation, external and fixed models plus the amplitude-dependent models at their least, σ_φ̇ → 0
+(their damping never decreases with the motion, so every sea state's peaks are at least that wide); by
+:func:`~._solve.solve_motions` in a sea state, a second plan with the damping linearised in it on the database's
+grid. After the solve, :func:`warn_thin_peaks` checks every resonance with the damping actually used, by the same
+widths and the same test of what matters.
 """
 
 from __future__ import annotations
@@ -32,7 +38,7 @@ PLAN_TOLERANCE = 1e-2
 GROWTH = 1.3
 #: at most this many points are added (× the grid size)
 MAX_ADDED = 2
-#: a resonance whose DOF responds (is excited) below this fraction of its largest value is ignored
+#: a resonance whose DOF responds below this fraction of its largest value is ignored
 NEGLIGIBLE = 1e-2
 #: a thin peak whose RAO stays below this fraction of the DOF's largest amplitude at that speed over all headings
 #: (1 % of its power) is not warned about: resolving it changes the DOF's variance by less than that peak holds
@@ -152,23 +158,21 @@ def major_resonances(widths, omega, xi, minor: float = MINOR_PEAK, left_on=None)
     return out
 
 
-def refined_grid(omega, widths, excited=None) -> np.ndarray:
+def refined_grid(omega, widths) -> np.ndarray:
     """The grid ``omega`` with points added inside its intervals around every under-resolved resonance.
 
     ``widths`` are the resonances with their half-power bandwidths Δω (:func:`resonance_widths`), from the
-    damping the grid is planned with; ``excited`` (n_h, n_s, 6) masks the DOFs excited at each heading and speed
-    (default all). A resonance whose band spans fewer than :data:`PLAN_MARGIN` × :data:`STEPS_PER_BANDWIDTH`
-    steps of ``omega`` asks for a local spacing of Δω / (PLAN_MARGIN × STEPS_PER_BANDWIDTH) across its band,
-    growing by :data:`GROWTH` − 1 per unit distance beyond it (geometric grading back to the grid's step);
-    where several ask, the finest wins. Each interval of ``omega`` is split into n equal parts of the integral
-    of 1/spacing (equidistribution: every part holds at most one required spacing), so the grid's own points
-    are kept and overlapping resonances (48 headings × 3 speeds of encounter roots) share their points. Beyond
-    :data:`MAX_ADDED` × the grid size the required spacing is widened alike everywhere until the points fit.
+    damping the grid is planned with (those that matter: :func:`major_resonances`). A resonance whose band
+    spans fewer than :data:`PLAN_MARGIN` × :data:`STEPS_PER_BANDWIDTH` steps of ``omega`` asks for a local
+    spacing of Δω / (PLAN_MARGIN × STEPS_PER_BANDWIDTH) across its band, growing by :data:`GROWTH` − 1 per
+    unit distance beyond it (geometric grading back to the grid's step); where several ask, the finest wins.
+    Each interval of ``omega`` is split into n equal parts of the integral of 1/spacing (equidistribution:
+    no part is longer than the spacing asked for in it), so the grid's own points are kept and overlapping
+    resonances (48 headings × 3 speeds of encounter roots) share their points. Beyond :data:`MAX_ADDED` × the
+    grid size the spacing asked for is widened alike everywhere until the points fit.
     """
     roots, bands = [], []
-    for dof, h, s, root, width in widths:
-        if excited is not None and not excited[h, s, dof]:
-            continue
+    for _, _, _, root, width in widths:
         if width >= PLAN_MARGIN * STEPS_PER_BANDWIDTH * _local_step(omega, root) or width <= 1e-9 * root:
             continue  # resolved, or undamped (no finite peak)
         roots.append(root)

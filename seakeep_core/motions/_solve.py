@@ -233,11 +233,13 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
         Point [m] the external matrices refer to; default the database reference point.
     refine : bool
         With the database's grid (``omegas=None``), add frequencies around every resonance (|ωe| = ωn
-        of heave, roll and pitch, at every heading and speed) whose half-power bandwidth the grid resolves
-        with fewer than 4 steps (see :mod:`._resonance`); the result is on the refined grid. On by default
-        (the shipped monohull: 95 → 169 frequencies, about 1.5–1.8 × the time of the database grid);
-        ``refine=False`` keeps the database's grid. Either way a :class:`SeakeepWarning` says when a peak
-        spans fewer than 4 steps of the grid solved on.
+        of heave, roll and pitch, at every heading and speed) that matters and whose half-power bandwidth
+        the grid resolves with fewer than 4 steps (see :mod:`._resonance`); the result is on the refined
+        grid. The bandwidths are those of the damping the solve uses: in a sea state with amplitude-dependent
+        damping the damping linearised on the database's grid (a second plan); otherwise the fixed models,
+        and amplitude-dependent ones at ``roll_amplitude``. On by default (the shipped monohull: 95 → 252
+        frequencies, no peak left thin); ``refine=False`` keeps the database's grid. Either way a
+        :class:`SeakeepWarning` says when a peak spans fewer than 4 steps of the grid solved on.
 
     Returns
     -------
@@ -309,8 +311,11 @@ def prepare_system(hydrodb, loading, *, damping=(), speeds=(0.0,), headings=None
     Returns ``(system, fixed_models, varying_models, fixed_damping)``: the :class:`MotionSystem`, the
     damping models that do not and that do depend on the motion amplitude, and the former's damping
     [SI] broadcastable to (n_w, n_h, n_s, 6, 6). ``restraints`` holds the restraint keywords of
-    :func:`solve_motions`; ``refine`` refines the database's grid around resonances (with ``omegas=None``);
-    ``checks`` are enforced on the loading condition against the database (None: not checked here).
+    :func:`solve_motions`; ``refine`` refines the database's grid around resonances (with ``omegas=None``),
+    planned with the fixed models' damping plus the amplitude-dependent models' at ``roll_amplitude`` [rad] or,
+    without one, at their least (σ_φ̇ → 0: valid for every sea state, whose damping is only larger;
+    :func:`._linearise.least_damping`); ``checks`` are enforced on the loading condition against the database
+    (None: not checked here).
     """
     from ..hydrodb import HydroDB
 
@@ -360,44 +365,21 @@ def fixed_damping(system: MotionSystem, models) -> np.ndarray:
     return sum((m.damping(system.context()) for m in models), np.zeros((1, 1, 1, 6, 6)))
 
 
-def planned_grid(system: MotionSystem, additional_damping, omega, xi=None) -> np.ndarray:
-    """``omega`` [rad/s] refined around every resonance that ``system``'s damping leaves under-resolved.
+def planned_grid(system: MotionSystem, additional_damping, omega, xi) -> np.ndarray:
+    """``omega`` [rad/s] refined around every resonance that matters and ``system``'s damping leaves thin.
 
     Each resonance's half-power bandwidth is that of ``system``'s radiation and external damping plus
     ``additional_damping`` (broadcastable to (n_w, n_h, n_s, 6, 6) on ``system.omega``) at the root, for the
-    heading and speed of the root (:func:`._resonance.resonance_widths`); see :func:`._resonance.refined_grid`.
-    With ``xi`` (the RAOs solved on ``system`` with that damping) only the resonances whose peak may matter
-    (:func:`._resonance.major_resonances`, the thin-peak warning's test) are refined; without, those of every
-    DOF the waves excite at that heading.
+    heading and speed of the root (:func:`._resonance.system_widths`). ``xi`` are the RAOs solved on ``system``
+    with that damping: only resonances whose peak may matter are refined (:func:`._resonance.major_resonances`,
+    the thin-peak warning's test, at :data:`._resonance.MINOR_PEAK` / :data:`._resonance.PLAN_MARGIN` and as if
+    left on ``omega``); see :func:`._resonance.refined_grid`.
     """
     from ._resonance import MINOR_PEAK, PLAN_MARGIN, major_resonances, refined_grid, system_widths
 
     widths = system_widths(system, additional_damping, omega)
-    if xi is not None:
-        major = major_resonances(widths, system.omega, xi, minor=MINOR_PEAK / PLAN_MARGIN, left_on=omega)
-        return refined_grid(omega, major)
-    excited = np.broadcast_to(_excited(system.db_speed, system.heading)[:, None],
-                              (system.heading.size, system.speed.size, 6))
-    return refined_grid(omega, widths, excited=excited)
-
-
-def _excited(db, heading) -> np.ndarray:
-    """(n_h, 6) mask of the DOFs the zero-speed waves excite at each heading [rad] (who needs a refined peak).
-
-    From the peak over ω of |F| on the database's own headings (mirrored to 0–2π: |F| is symmetric), linearly
-    interpolated (periodic) to ``heading``; a DOF is excited above :data:`._resonance.NEGLIGIBLE` of its
-    largest value, as :func:`._resonance._significant`.
-    """
-    from ._resonance import NEGLIGIBLE
-
-    f = db.dataset["excitation"].isel(speed=0).transpose("heading", "omega", "influenced_dof").values
-    peak = np.abs(f).max(axis=1)  # (n_hdb, 6)
-    h = db.dataset["heading"].values
-    if h.max() <= np.pi + 1e-9:
-        own = np.isclose(h, 0.0, atol=1e-9) | np.isclose(h, np.pi, atol=1e-9)
-        h, peak = np.concatenate([h, 2 * np.pi - h[~own]]), np.concatenate([peak, peak[~own]])
-    at = np.stack([np.interp(np.mod(heading, 2 * np.pi), h, peak[:, d], period=2 * np.pi) for d in range(6)], -1)
-    return at > NEGLIGIBLE * np.maximum(at.max(axis=0, keepdims=True), 1e-300)
+    return refined_grid(omega, major_resonances(widths, system.omega, xi, minor=MINOR_PEAK / PLAN_MARGIN,
+                                                left_on=omega))
 
 
 def _damping_array(system: MotionSystem, b: np.ndarray) -> xr.DataArray:
