@@ -198,7 +198,9 @@ def limiting_hs_consistent(criteria, responses, hydrodb, loading, *, damping, pe
         Propagation direction of the waves [rad].
     omegas, speed_method, refine
         Frequency grid [rad/s], forward-speed method and refinement around resonances of the solve (as
-        :func:`solve_motions`); the unit-Hs spectra are integrated on the same grid.
+        :func:`solve_motions`, through the same ``prepare_system``), planned with the least damping of any sea
+        state: the amplitude-dependent models at σ_φ̇ → 0, which every cell's limiting sea only widens
+        (docs/motions.md); the unit-Hs spectra are integrated on the same grid.
     steepness, steepness_tp_ratio, g
         Wave-steepness limit as in :func:`limiting_hs`.
     tolerance : float
