@@ -67,17 +67,19 @@ def natural_periods(loading, db, speed_index: int = 0, stiffness=None, held=()) 
 class MotionSystem:
     """The assembled equations of motion on one (ω, β, U) grid; solved repeatedly by damping loops.
 
-    Build with :meth:`assemble`; :meth:`solve` takes the additional damping and returns RAOs.
+    Build with :meth:`assemble`; :meth:`solve` takes the additional damping and returns RAOs. ``db_speed``: the
+    database already at ``speed`` (``database_at_speeds``), when known.
     """
 
-    def __init__(self, db, loading, omega, heading, speed, speed_method="stf", restraints=None):
+    def __init__(self, db, loading, omega, heading, speed, speed_method="stf", restraints=None, db_speed=None):
         from ._restraints import Restraints
 
         self.db = db
         self.loading = loading
         self.restraints = Restraints() if restraints is None else restraints
         self.omega, self.heading, self.speed = omega, heading, speed
-        dbs = database_at_speeds(db, speed, speed_method)
+        self.speed_method = speed_method
+        dbs = database_at_speeds(db, speed, speed_method) if db_speed is None else db_speed
         self.db_speed = dbs
         rho, g, depth = db.rho, db.g, db.water_depth
         we = encounter_frequency(omega[:, None, None], heading[None, :, None], speed[None, None, :], depth, g)
@@ -89,6 +91,11 @@ class MotionSystem:
         if np.linalg.matrix_rank(self.mass) < 6 or np.any(np.linalg.eigvalsh(self.mass) <= 0):
             raise InputError(f"{loading.name}: the 6×6 mass matrix is not positive definite; check mass, "
                              "radii of gyration and inertia")
+
+    def on_grid(self, omega) -> MotionSystem:
+        """The same equations of motion assembled on the wave frequencies ``omega`` [rad/s]."""
+        return MotionSystem(self.db, self.loading, omega, self.heading, self.speed, self.speed_method,
+                            self.restraints, db_speed=self.db_speed)
 
     def _stiffness(self, loading, db) -> np.ndarray:
         """Restoring plus external stiffness; a DOF held or sprung need not be hydrostatically stable."""
@@ -226,11 +233,13 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
         Point [m] the external matrices refer to; default the database reference point.
     refine : bool
         With the database's grid (``omegas=None``), add frequencies around every resonance (|ωe| = ωn
-        of heave, roll and pitch, at every heading and speed) whose half-power bandwidth the grid resolves
-        with fewer than 4 steps (see :mod:`._resonance`); the result is on the refined grid. On by default
-        (the shipped monohull: 95 → 169 frequencies, about 1.5–1.8 × the time of the database grid);
-        ``refine=False`` keeps the database's grid. Either way a :class:`SeakeepWarning` says when a peak
-        spans fewer than 4 steps of the grid solved on.
+        of heave, roll and pitch, at every heading and speed) that matters and whose half-power bandwidth
+        the grid resolves with fewer than 4 steps (see :mod:`._resonance`); the result is on the refined
+        grid. The bandwidths are those of the damping the solve uses: in a sea state with amplitude-dependent
+        damping the damping linearised on the database's grid (a second plan); otherwise the fixed models,
+        and amplitude-dependent ones at ``roll_amplitude``. On by default (the shipped monohull: 95 → 252
+        frequencies, no peak left thin); ``refine=False`` keeps the database's grid. Either way a
+        :class:`SeakeepWarning` says when a peak spans fewer than 4 steps of the grid solved on.
 
     Returns
     -------
@@ -256,12 +265,14 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
                                  unit="rad", periodic=True)
     roll_amplitude = None if roll_amplitude is None and roll_amplitude_deg is None else \
         angle_argument("roll_amplitude", roll_amplitude, roll_amplitude_deg)
+    models = _as_models(damping)
+    two_pass = refine and omegas is None and sea_state is not None and any(m.amplitude_dependent for m in models)
     system, fixed, varying, b_fixed = prepare_system(
         hydrodb, loading, damping=damping, speeds=speeds, headings=headings, omegas=omegas,
         speed_method=speed_method, restraints={"restrained": restrained, "external_stiffness": external_stiffness,
                                                "external_damping": external_damping,
-                                               "external_point": external_point}, refine=refine, checks=checks)
-    models = _as_models(damping)
+                                               "external_point": external_point}, refine=refine and not two_pass,
+        checks=checks, roll_amplitude=roll_amplitude if sea_state is None else None)
     if not varying:
         xi = system.solve(b_fixed)
         rao = system.to_rao(xi, damping=_damping_array(system, b_fixed) if fixed else None,
@@ -269,9 +280,22 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
     else:
         from ._linearise import linearise
 
-        rao = linearise(system, fixed_damping=b_fixed, models=varying, sea_state=sea_state,
-                        roll_amplitude=roll_amplitude, tolerance=tolerance, max_iterations=max_iterations,
-                        all_models=models)
+        def solve(system, b_fixed, start=None, tolerance=tolerance):
+            return linearise(system, fixed_damping=b_fixed, models=varying, sea_state=sea_state,
+                             roll_amplitude=roll_amplitude, tolerance=tolerance, max_iterations=max_iterations,
+                             all_models=models, start=start)
+
+        if not two_pass:
+            rao = solve(system, b_fixed)
+        else:  # linearised on the database's grid (σ_φ̇ to 1 %), planned again with that damping, solved there
+            from ._resonance import PLAN_TOLERANCE
+
+            first = solve(system, b_fixed, tolerance=max(tolerance, PLAN_TOLERANCE))
+            omega = planned_grid(system, first.damping.values, system.omega, first.data.values)
+            if omega.size > system.omega.size:
+                system = system.on_grid(omega)
+                b_fixed = fixed_damping(system, fixed)
+            rao = solve(system, b_fixed, start=first.info["roll_velocity_std"])
     from ._resonance import warn_thin_peaks
 
     warn_thin_peaks(system, rao.damping.values if rao.damping is not None else b_fixed, rao.data.values,
@@ -281,14 +305,17 @@ def solve_motions(hydrodb, loading: LoadingCondition, *, damping: Sequence[Dampi
 
 def prepare_system(hydrodb, loading, *, damping=(), speeds=(0.0,), headings=None, omegas=None,
                    speed_method: str = "stf", restraints: dict | None = None, refine: bool = True,
-                   checks: PhysicalChecks | None = None):
+                   checks: PhysicalChecks | None = None, roll_amplitude: float | None = None):
     """Check the inputs of :func:`solve_motions` and assemble the equations of motion.
 
     Returns ``(system, fixed_models, varying_models, fixed_damping)``: the :class:`MotionSystem`, the
     damping models that do not and that do depend on the motion amplitude, and the former's damping
     [SI] broadcastable to (n_w, n_h, n_s, 6, 6). ``restraints`` holds the restraint keywords of
-    :func:`solve_motions`; ``refine`` refines the database's grid around resonances (with ``omegas=None``);
-    ``checks`` are enforced on the loading condition against the database (None: not checked here).
+    :func:`solve_motions`; ``refine`` refines the database's grid around resonances (with ``omegas=None``),
+    planned with the fixed models' damping plus the amplitude-dependent models' at ``roll_amplitude`` [rad] or,
+    without one, at their least (σ_φ̇ → 0: valid for every sea state, whose damping is only larger;
+    :func:`._linearise.least_damping`); ``checks`` are enforced on the loading condition against the database
+    (None: not checked here).
     """
     from ..hydrodb import HydroDB
 
@@ -322,50 +349,37 @@ def prepare_system(hydrodb, loading, *, damping=(), speeds=(0.0,), headings=None
         checks.enforce_speeds(speeds, db)
     fixed = [m for m in models if not m.amplitude_dependent]
     varying = [m for m in models if m.amplitude_dependent]
-    if refine and omegas is None:
-        omega = _refined(db, loading, omega, heading, speeds, speed_method, held, fixed)
     system = MotionSystem(db, loading, omega, heading, speeds, speed_method, held)
-    b_fixed = sum((m.damping(system.context()) for m in fixed), np.zeros((1, 1, 1, 6, 6)))
-    return system, fixed, varying, b_fixed
+    if refine and omegas is None:  # planned with the least damping of any sea state (or at roll_amplitude)
+        from ._linearise import least_damping
+
+        plan = fixed_damping(system, fixed) + least_damping(system, varying, roll_amplitude)
+        refined = planned_grid(system, plan, omega, system.solve(plan))
+        if refined.size > omega.size:
+            system = system.on_grid(refined)
+    return system, fixed, varying, fixed_damping(system, fixed)
 
 
-def _refined(db, loading, omega, heading, speeds, speed_method, restraints, fixed) -> np.ndarray:
-    """The grid refined around resonances, from the damping known before the solve (zero-speed probe)."""
-    from ._resonance import refined_grid
-
-    probe = MotionSystem(db, loading, omega, heading[:1], np.array([0.0]), speed_method, restraints)  # A, B, C
-    periods = natural_periods(loading, probe.db_speed, stiffness=probe.stiffness, held=restraints.held)
-    natural = {k: 2 * np.pi / v for k, v in periods.items() if np.isfinite(v)}
-    if not natural:
-        return omega
-    b = probe.radiation_damping[:, 0, 0] + restraints.damping + \
-        sum((m.damping(probe.context())[:, 0, 0] for m in fixed), np.zeros((1, 6, 6)))
-
-    def damping_at(dof, w):
-        return float(np.interp(w, omega, b[:, dof, dof]))
-
-    excited = np.broadcast_to(_excited(probe.db_speed, heading)[:, None], (heading.size, np.size(speeds), 6))
-    return refined_grid(omega, heading, speeds, natural, damping_at, probe.stiffness, db.water_depth, db.g,
-                        excited=excited)
+def fixed_damping(system: MotionSystem, models) -> np.ndarray:
+    """The damping [SI] of amplitude-independent ``models`` on ``system``'s grid, broadcastable to its shape."""
+    return sum((m.damping(system.context()) for m in models), np.zeros((1, 1, 1, 6, 6)))
 
 
-def _excited(db, heading) -> np.ndarray:
-    """(n_h, 6) mask of the DOFs the zero-speed waves excite at each heading [rad] (who needs a refined peak).
+def planned_grid(system: MotionSystem, additional_damping, omega, xi) -> np.ndarray:
+    """``omega`` [rad/s] refined around every resonance that matters and ``system``'s damping leaves thin.
 
-    From the peak over ω of |F| on the database's own headings (mirrored to 0–2π: |F| is symmetric), linearly
-    interpolated (periodic) to ``heading``; a DOF is excited above :data:`._resonance.NEGLIGIBLE` of its
-    largest value, as :func:`._resonance._significant`.
+    Each resonance's half-power bandwidth is that of ``system``'s radiation and external damping plus
+    ``additional_damping`` (broadcastable to (n_w, n_h, n_s, 6, 6) on ``system.omega``) at the root, for the
+    heading and speed of the root (:func:`._resonance.system_widths`). ``xi`` are the RAOs solved on ``system``
+    with that damping: only resonances whose peak may matter are refined (:func:`._resonance.major_resonances`,
+    the thin-peak warning's test, at :data:`._resonance.MINOR_PEAK` / :data:`._resonance.PLAN_MARGIN` and as if
+    left on ``omega``); see :func:`._resonance.refined_grid`.
     """
-    from ._resonance import NEGLIGIBLE
+    from ._resonance import MINOR_PEAK, PLAN_MARGIN, major_resonances, refined_grid, system_widths
 
-    f = db.dataset["excitation"].isel(speed=0).transpose("heading", "omega", "influenced_dof").values
-    peak = np.abs(f).max(axis=1)  # (n_hdb, 6)
-    h = db.dataset["heading"].values
-    if h.max() <= np.pi + 1e-9:
-        own = np.isclose(h, 0.0, atol=1e-9) | np.isclose(h, np.pi, atol=1e-9)
-        h, peak = np.concatenate([h, 2 * np.pi - h[~own]]), np.concatenate([peak, peak[~own]])
-    at = np.stack([np.interp(np.mod(heading, 2 * np.pi), h, peak[:, d], period=2 * np.pi) for d in range(6)], -1)
-    return at > NEGLIGIBLE * np.maximum(at.max(axis=0, keepdims=True), 1e-300)
+    widths = system_widths(system, additional_damping, omega)
+    return refined_grid(omega, major_resonances(widths, system.omega, xi, minor=MINOR_PEAK / PLAN_MARGIN,
+                                                left_on=omega))
 
 
 def _damping_array(system: MotionSystem, b: np.ndarray) -> xr.DataArray:
