@@ -27,25 +27,21 @@ def model_grid(model, speeds) -> np.ndarray | None:
     """The ω grid [rad/s] ``model`` would solve on at ``speeds`` [m/s]; ``None`` when it is not refined.
 
     ``None`` means the grid does not depend on the parameter values: the model's ``omegas`` or the database's
-    grid (``refine=False``), used as is.
+    grid (``refine=False``), used as is. The grid is the plan of ``motions._solve.prepare_system``: fixed
+    damping plus the amplitude-dependent models at their least, valid for every sea state the study meets.
     """
-    from ..motions._restraints import make_restraints
-    from ..motions._solve import _default_headings, _refined
+    from ..motions._solve import prepare_system
 
     options = model.solve_options
     if options.get("omegas") is not None or not options.get("refine", True):
         return None
     speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
-    db = model.prepared(speeds)
-    omega = db.omega[db.omega > 0]
-    heading = _default_headings(db) if model.headings is None else np.asarray(model.headings, dtype=float)
-    held = make_restraints(restrained=options.get("restrained", ()),
-                           external_stiffness=options.get("external_stiffness"),
-                           external_damping=options.get("external_damping"),
-                           external_point=options.get("external_point"), reference_point=db.reference_point)
-    fixed = [d for d in model.damping if not d.amplitude_dependent]
-    return _refined(db, model.loading, omega, np.sort(np.mod(heading, 2 * np.pi)), speeds,
-                    options.get("speed_method", "stf"), held, fixed)
+    restraints = {k: options[k] for k in ("restrained", "external_stiffness", "external_damping", "external_point")
+                  if options.get(k) is not None}
+    system, *_ = prepare_system(model.prepared(speeds), model.loading, damping=model.damping, speeds=speeds,
+                                headings=model.headings, speed_method=options.get("speed_method", "stf"),
+                                restraints=restraints, refine=True)
+    return system.omega
 
 
 def _local_step(grid: np.ndarray, x: np.ndarray) -> np.ndarray:
