@@ -18,6 +18,58 @@ def save_figure(fig, path) -> Path:
     return path
 
 
+def new_figure(size):
+    """A :class:`matplotlib.figure.Figure` of ``size`` (width, height) [inches] at :data:`DPI` on an Agg canvas.
+
+    No pyplot state (no figure manager, nothing to close) and no layout engine: a layout engine
+    measures every label and draws the whole figure once more on saving, which costs more than the
+    drawing itself. Place the axes with :func:`set_margins` instead.
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=size, dpi=DPI)
+    FigureCanvasAgg(fig)
+    return fig
+
+
+def set_margins(fig, *, left: float, right: float, bottom: float, top: float, wgap: float = 0.0,
+                hgap: float = 0.0, rows: int = 1, cols: int = 1) -> None:
+    """Place a grid of ``rows`` × ``cols`` subplots by margins and gaps in inches (not figure fractions).
+
+    ``left``/``right``/``bottom``/``top`` [in] are the room left for tick labels, axis labels, titles
+    and legends; ``wgap``/``hgap`` [in] the room between panels. Inches keep the room for a label the
+    same whatever the figure's size.
+    """
+    width, height = fig.get_size_inches()
+    panel_w = (width - left - right - (cols - 1) * wgap) / cols
+    panel_h = (height - bottom - top - (rows - 1) * hgap) / rows
+    fig.subplots_adjust(left=left / width, right=1.0 - right / width, bottom=bottom / height, top=1.0 - top / height,
+                        wspace=wgap / panel_w if cols > 1 else None, hspace=hgap / panel_h if rows > 1 else None)
+
+
+def extent_inches(fig, artist) -> tuple[float, float]:
+    """Width and height [in] of an artist (a legend, a text) as it will be drawn: for placing it."""
+    box = artist.get_window_extent(fig.canvas.get_renderer())
+    return box.width / fig.dpi, box.height / fig.dpi
+
+
+_SUPERSCRIPTS = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+
+
+def power_of_ten_label(value: float, _position=None) -> str:
+    """Tick label ``10⁻⁶`` of a log axis in plain Unicode (no mathtext: its parser costs ~0.1 s a label).
+
+    For ``matplotlib.ticker.FuncFormatter``; a value that is not a power of ten gets no label.
+    """
+    if not value > 0:
+        return ""
+    exponent = np.log10(value)
+    if abs(exponent - round(exponent)) > 1e-9:
+        return ""
+    return "10" + str(round(exponent)).translate(_SUPERSCRIPTS)
+
+
 def _pyplot():
     import matplotlib
 

@@ -1,5 +1,8 @@
 """PNG charts of limiting wave heights and operability (matplotlib, Agg canvas, no global state).
 
+No layout engine (it would measure every label and draw each figure twice): margins are fixed in inches
+for tick and axis labels, and measured for the parts whose size depends on the data (legends, bar names).
+
 Criteria are shown by readable names (:func:`criterion_label`, or the ``labels`` mapping the caller
 passes), ship headings in degrees with head seas (180° for waves along 0°) at the top of polar
 charts, speeds in knots.
@@ -16,7 +19,7 @@ import xarray as xr
 
 from ..conventions import KNOT
 from ..errors import InputError
-from ..plotting import save_figure
+from ..plotting import extent_inches, new_figure, save_figure, set_margins
 from ._scatter import ScatterDiagram
 
 _WORDS = {"fp": "FP", "ap": "AP", "rms": "RMS", "mpe": "MPE", "acc": "acceleration", "rel": "relative",
@@ -35,13 +38,22 @@ def criterion_label(key: str, labels: Mapping[str, str] | None = None) -> str:
     return " ".join(_WORDS.get(w.lower(), w) for w in words) or key
 
 
-def _figure(size=(8.0, 5.0)):
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
+#: room [in] for a suptitle over the axes (one line of 10 pt, or two with "\n")
+_TITLE = 0.32
+#: room [in] left of an axes for its tick labels and y label; below it for tick labels and x label
+_YLABEL, _XLABEL = 0.7, 0.55
 
-    fig = Figure(figsize=size, layout="constrained")
-    FigureCanvasAgg(fig)
-    return fig
+
+def _title_room(title: str) -> float:
+    return _TITLE + 0.18 * title.count("\n")
+
+
+def _text_width(fig, text: str, fontsize: float) -> float:
+    """Width [in] of ``text`` drawn at ``fontsize`` [pt] in ``fig``."""
+    artist = fig.text(0.0, 0.0, text, fontsize=fontsize)
+    width = extent_inches(fig, artist)[0]
+    artist.remove()
+    return width
 
 
 def _select(obj: xr.Dataset | xr.DataArray, keep: tuple[str, ...], **where) -> tuple:
@@ -120,7 +132,7 @@ def plot_limiting_hs(limiting: xr.Dataset, path, *, scatter: ScatterDiagram | No
     values = [None] if by is None else list(limiting[by].values)
     cols = min(3, len(values))
     rows = math.ceil(len(values) / cols)
-    fig = _figure((3.5 * cols + 0.6, 3.3 * rows + 1.5) if by else (8.5, 5.0))
+    fig = new_figure((3.5 * cols + 0.6, 3.3 * rows + 1.5) if by else (8.5, 5.0))
     axes = fig.subplots(rows, cols, squeeze=False, sharey=True)
     for ax, value in zip(axes.flat, values, strict=False):
         sub = limiting if by is None else limiting.sel({by: value})
@@ -144,18 +156,26 @@ def plot_limiting_hs(limiting: xr.Dataset, path, *, scatter: ScatterDiagram | No
         ax.set_ylabel("significant wave height Hs [m]")
     top = scatter.hs_edges[-1] if scatter is not None else np.nanmax(_finite(limiting["limiting_hs"].values)) * 1.5
     axes[0, 0].set_ylim(0.0, top)
-    fig.suptitle(title or f"limiting significant wave height{' — ' + caption if caption else ''}", fontsize=10)
+    title = title or f"limiting significant wave height{' — ' + caption if caption else ''}"
+    fig.suptitle(title, fontsize=10)
     handles, names = axes[0, 0].get_legend_handles_labels()
     if scatter is not None:
         from matplotlib.patches import Patch
 
         handles.append(Patch(color="0.6", alpha=0.6))
         names.append(f"sea states ({scatter.name}),\ndarker = more frequent")
+    gaps = {"wgap": 0.25, "hgap": _XLABEL + 0.35, "rows": rows, "cols": cols}
     if by is None:
-        fig.legend(handles, names, loc="outside right upper", fontsize=8, title="criterion", title_fontsize=8)
+        legend = fig.legend(handles, names, loc="upper right", bbox_to_anchor=(1.0, 1.0 - _title_room(title) /
+                                                                               fig.get_figheight()),
+                            fontsize=8, title="criterion", title_fontsize=8)
+        set_margins(fig, left=_YLABEL, right=extent_inches(fig, legend)[0] + 0.2, bottom=_XLABEL,
+                    top=_title_room(title), **gaps)
     else:
-        fig.legend(handles, names, loc="outside lower center", ncols=3, fontsize=8, title="criterion",
-                   title_fontsize=8)
+        legend = fig.legend(handles, names, loc="lower center", bbox_to_anchor=(0.5, 0.0), ncols=3, fontsize=8,
+                            title="criterion", title_fontsize=8)
+        set_margins(fig, left=_YLABEL, right=0.2, bottom=extent_inches(fig, legend)[1] + _XLABEL,
+                    top=_title_room(title) + 0.22, **gaps)
     return save_figure(fig, path)
 
 
@@ -179,12 +199,16 @@ def plot_limiting_hs_headings(limiting: xr.Dataset, path, *, scatter: ScatterDia
     long-crested seas gives the same limits); a colour scale gives the heading [deg].
     """
     import matplotlib as mpl
+    from matplotlib.collections import LineCollection
 
     ratio, kind = _scatter_ratio(scatter, limiting.attrs.get("period_kind", "period"), period_ratio)
     speeds = np.atleast_1d(limiting["speed"].values) if "speed" in limiting.dims else np.array([None])
     cols = min(3, speeds.size)
     rows = math.ceil(speeds.size / cols)
-    fig = _figure((3.6 * cols + 1.2, 3.4 * rows + 0.6))
+    fig = new_figure((3.6 * cols + 1.2, 3.4 * rows + 0.6))
+    title = title or "limiting significant wave height, all criteria"
+    set_margins(fig, left=_YLABEL, right=1.25, bottom=_XLABEL, top=_title_room(title) + 0.22, wgap=0.25,
+                hgap=_XLABEL + 0.35, rows=rows, cols=cols)
     axes = fig.subplots(rows, cols, squeeze=False, sharey=True)
     psi = _headings_to_draw(limiting)
     cmap = mpl.colormaps["viridis"]
@@ -194,8 +218,10 @@ def plot_limiting_hs_headings(limiting: xr.Dataset, path, *, scatter: ScatterDia
         if scatter is not None:
             _draw_scatter(fig, ax, scatter, colorbar=False)
         x = ratio * sel["period"].values
-        for p in psi:
-            ax.plot(x, _finite(sel.sel(ship_heading=p).values), lw=1.3, color=cmap(norm(np.rad2deg(p))))
+        curves = _finite(sel.sel(ship_heading=psi).transpose("ship_heading", "period").values)
+        # one collection per panel, not one line per heading (NaN, no limit, leaves a gap as in a line)
+        ax.add_collection(LineCollection([np.column_stack([x, y]) for y in curves], lw=1.3,
+                                         colors=cmap(norm(np.rad2deg(psi)))), autolim=False)
         ax.set_title("" if u is None else f"{u / KNOT:.1f} kn", fontsize=9)
         ax.set_xlim(x.min(), x.max())
         ax.set_xlabel(f"{kind.upper()} [s]")
@@ -207,9 +233,11 @@ def plot_limiting_hs_headings(limiting: xr.Dataset, path, *, scatter: ScatterDia
     axes[0, 0].set_ylim(0.0, top)
     for ax in axes.flat[speeds.size:]:
         ax.set_visible(False)
-    fig.colorbar(mpl.cm.ScalarMappable(norm=norm, cmap=cmap), ax=axes, label="ship heading [deg] (180 = head seas)",
-                 shrink=0.9)
-    fig.suptitle(title or "limiting significant wave height, all criteria", fontsize=10)
+    right = axes[0, -1].get_position()
+    cax = fig.add_axes((right.x1 + 0.3 / fig.get_figwidth(), axes[-1, 0].get_position().y0,
+                        0.15 / fig.get_figwidth(), right.y1 - axes[-1, 0].get_position().y0))
+    fig.colorbar(mpl.cm.ScalarMappable(norm=norm, cmap=cmap), cax=cax, label="ship heading [deg] (180 = head seas)")
+    fig.suptitle(title, fontsize=10)
     return save_figure(fig, path)
 
 
@@ -222,7 +250,9 @@ def plot_operability_vs_heading(result: xr.Dataset, path, *, criterion: str = "a
     op = op.sel(criterion=criterion)
     keep = ("ship_heading", "speed") if "speed" in op.dims else ("ship_heading",)
     sel, caption = _select(op, keep, **where)
-    fig = _figure()
+    title = title or f"operability, {criterion_label(criterion, labels)}{' — ' + caption if caption else ''}"
+    fig = new_figure((8.0, 5.0))
+    set_margins(fig, left=_YLABEL, right=0.25, bottom=_XLABEL, top=_title_room(title))
     ax = fig.add_subplot()
     heading = np.rad2deg(sel["ship_heading"].values)
     speeds = sel["speed"].values if "speed" in sel.dims else [None]
@@ -233,8 +263,7 @@ def plot_operability_vs_heading(result: xr.Dataset, path, *, criterion: str = "a
     ax.set_xticks(np.arange(0, 361, 45))
     ax.set_ylabel("operability [%]")
     ax.set_ylim(0.0, 100.0)
-    fig.suptitle(title or f"operability, {criterion_label(criterion, labels)}{' — ' + caption if caption else ''}",
-                 fontsize=10)
+    fig.suptitle(title, fontsize=10)
     ax.grid(alpha=0.3)
     if speeds[0] is not None:
         ax.legend(title="speed", fontsize=8)
@@ -260,7 +289,10 @@ def plot_operability_polar(result: xr.Dataset, path, *, criterion: str = "all", 
     edges = np.concatenate([[psi[0] - gaps[-1] / 2], psi + gaps / 2])
     speeds = np.asarray(op["speed"].values, float) / KNOT
     radii = 1.2 + np.arange(speeds.size + 1, dtype=float)  # rings of equal width round a hole (room for labels)
-    fig = _figure((6.4, 5.6))
+    title = title or f"operability, {criterion_label(criterion, labels)}: ship heading [deg] × speed"
+    fig = new_figure((6.4, 5.6))
+    # the polar axes is square: room round it for the angle labels, the title above and the colour bar right
+    set_margins(fig, left=0.45, right=1.45, bottom=0.3, top=_title_room(title) + 0.25)
     ax = fig.add_subplot(projection="polar")
     mesh = ax.pcolormesh(edges, radii, values, cmap="RdYlGn", vmin=0.0, vmax=100.0, shading="flat",
                          edgecolors="w", linewidth=0.5)
@@ -276,9 +308,14 @@ def plot_operability_polar(result: xr.Dataset, path, *, criterion: str = "all", 
     ax.tick_params(axis="x", labelsize=8)
     ax.set_ylim(0.0, radii[-1])
     ax.grid(False)
-    fig.colorbar(mesh, ax=ax, label="operability [%]", shrink=0.8, pad=0.1)
-    fig.suptitle(title or f"operability, {criterion_label(criterion, labels)}: ship heading [deg] × speed",
-                 fontsize=10)
+    box = ax.get_position()
+    side = min(box.width * fig.get_figwidth(), box.height * fig.get_figheight())  # [in] of the square drawn
+    x1 = box.x0 + box.width / 2 + side / 2 / fig.get_figwidth()
+    y0 = box.y0 + box.height / 2 - 0.4 * side / fig.get_figheight()
+    width, height = fig.get_size_inches()
+    cax = fig.add_axes((x1 + 0.55 / width, y0, 0.15 / width, 0.8 * side / height))
+    fig.colorbar(mesh, cax=cax, label="operability [%]")
+    fig.suptitle(title, fontsize=10)
     return save_figure(fig, path)
 
 
@@ -295,9 +332,12 @@ def plot_operability_per_criterion(result: xr.Dataset, path, *, variable: str | 
         raise InputError(f"no variable {variable!r} in the operability result")
     sel, caption = _select(result[variable], ("criterion",), **where)
     keys = [str(c) for c in sel["criterion"].values]
-    fig = _figure((8.0, max(3.0, 0.9 + 0.38 * len(keys))))
-    ax = fig.add_subplot()
     names = [criterion_label(k, labels) for k in keys]
+    title = title or f"{variable.replace('_', ' ')} per criterion{' — ' + caption if caption else ''}"
+    fig = new_figure((8.0, max(3.0, 0.9 + 0.38 * len(keys))))
+    set_margins(fig, left=max(_text_width(fig, n, 8) for n in names) + 0.2, right=0.2, bottom=_XLABEL,
+                top=_title_room(title))  # the widest bar name sets the left margin
+    ax = fig.add_subplot()
     bars = ax.barh(names, sel.values, color=["k" if k == "all" else "tab:blue" for k in keys])
     ax.bar_label(bars, fmt="%.1f", fontsize=8, padding=2)
     ax.invert_yaxis()
@@ -305,6 +345,5 @@ def plot_operability_per_criterion(result: xr.Dataset, path, *, variable: str | 
     ax.set_xlim(0.0, 108.0)
     ax.tick_params(axis="y", labelsize=8)
     ax.grid(axis="x", alpha=0.3)
-    fig.suptitle(title or f"{variable.replace('_', ' ')} per criterion{' — ' + caption if caption else ''}",
-                 fontsize=10)
+    fig.suptitle(title, fontsize=10)
     return save_figure(fig, path)

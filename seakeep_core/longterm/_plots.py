@@ -9,6 +9,7 @@ import numpy as np
 from .._columns import report_units
 from ..conventions import KNOT
 from ..errors import InputError
+from ..plotting import new_figure, power_of_ten_label, save_figure, set_margins
 from ._distribution import YEAR, LongTermDistribution
 
 #: at most this many heading/speed curves per panel (else the governing one is drawn)
@@ -48,8 +49,8 @@ def plot_long_term(dist: LongTermDistribution, path, *, years=(1.0, 20.0, 100.0)
     pathlib.Path
         The file written.
     """
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
+    import matplotlib as mpl
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullLocator
 
     if not isinstance(dist, LongTermDistribution):
         raise InputError(f"plot_long_term needs a LongTermDistribution, got {type(dist).__name__}")
@@ -59,18 +60,22 @@ def plot_long_term(dist: LongTermDistribution, path, *, years=(1.0, 20.0, 100.0)
     n_r, n_g = extremes.shape[:2]
     cols = min(n_r, 3)
     rows = int(np.ceil(n_r / cols))
-    fig = Figure(figsize=(4.6 * cols, 3.8 * rows + 0.6), dpi=100)
-    FigureCanvasAgg(fig)
+    fig = new_figure((4.6 * cols, 3.8 * rows + 0.6))
+    # fixed margins [in] (no layout engine): log tick labels and the y label left, the title on top
+    set_margins(fig, left=0.8, right=0.2, bottom=0.55, top=0.4, wgap=0.95, hgap=0.75, rows=rows, cols=cols)
     axes = np.atleast_1d(fig.subplots(rows, cols, squeeze=False)).ravel()
+    tops = 1.15 * extremes.reshape(n_r, -1).max(axis=1)
+    levels = np.linspace(0.0, np.where(tops > 0, tops, 1.0), 200, axis=-1)  # (R, 200): each response its own
+    with np.errstate(divide="ignore", invalid="ignore"):  # all responses at once: ν(x) / ν(0⁻)
+        probability = np.where(total[..., None] > 0, dist._rate_of(np.broadcast_to(
+            levels[:, None, :], (n_r, n_g, levels.shape[-1])).copy()) / total[..., None], 0.0)
     for r in range(n_r):
         ax = axes[r]
-        top = 1.15 * float(np.max(extremes[r]))
-        levels = np.linspace(0.0, top if top > 0 else 1.0, 200)
-        q = dist.exceedance_probability(levels).values.reshape(n_r, n_g, levels.size)[r]
+        q = probability[r]
         groups = range(n_g) if n_g <= MAX_CURVES else [int(np.argmax(extremes[r, :, -1]))]
         scale, unit = report_units(dist.units[r])
         for g in [g for g in groups if extremes[r, g, -1] > 1e-6 * extremes[r, :, -1].max()]:  # unexcited: no curve
-            line, = ax.semilogy(scale * levels, np.where(q[g] > 0, q[g], np.nan), label=_label(dist, g))
+            line, = ax.semilogy(scale * levels[r], np.where(q[g] > 0, q[g], np.nan), label=_label(dist, g))
             with np.errstate(divide="ignore"):
                 q_n = 1.0 / (total[r, g] * years * YEAR)
             ax.plot(scale * extremes[r, g], q_n, "o", color=line.get_color(), ms=4)
@@ -82,14 +87,20 @@ def plot_long_term(dist: LongTermDistribution, path, *, years=(1.0, 20.0, 100.0)
         ax.set_xlabel(f"{dist.responses[r]} level [{unit}]")
         ax.set_ylabel("P(maximum > level) per cycle [-]")
         ax.set_ylim(bottom=0.3 / (total[r].max() * years.max() * YEAR), top=1.5)
-        ax.grid(True, which="both", lw=0.3, alpha=0.6)
+        ax.yaxis.set_major_locator(LogLocator(numticks=8))
+        ax.yaxis.set_major_formatter(FuncFormatter(power_of_ten_label))
+        ax.grid(True, lw=0.3, alpha=0.6)
+        # grid lines at the decades between the labelled ones as one collection (minor ticks: a Tick object each)
+        low, high = ax.get_ylim()
+        minor = 10.0 ** np.arange(np.ceil(np.log10(low)), np.floor(np.log10(high)) + 1)
+        minor = minor[~np.isin(np.round(np.log10(minor)), np.round(np.log10(ax.yaxis.get_majorticklocs())))]
+        ax.yaxis.set_minor_locator(NullLocator())
+        ax.hlines(minor, 0.0, 1.0, transform=ax.get_yaxis_transform(), lw=0.3, alpha=0.6,
+                  color=mpl.rcParams["grid.color"], zorder=0.5)
         if r == 0 and ax.lines:
             ax.legend(fontsize=7, loc="upper right")
     for ax in axes[n_r:]:
         ax.set_visible(False)
     fig.suptitle(title or f"Long-term exceedance ({dist.method}, {dist.attrs.get('scatter', '')}); "
                  "dots: n-year values", fontsize=10)
-    fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path)
-    return path
+    return save_figure(fig, path)
