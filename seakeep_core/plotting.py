@@ -94,26 +94,32 @@ def _heading_indices(rao, headings_deg):
     return [int(np.argmin(np.abs((h - b + 180) % 360 - 180))) for b in wanted]
 
 
-def resonance_omegas(rao, dof: str, heading_index: int, speed_index: int) -> np.ndarray:
+def resonance_omegas(rao, dof: str, heading_index: int, speed_index: int, *, encounter=None) -> np.ndarray:
     """Wave frequencies ω [rad/s] at which |ωe(ω)| equals the DOF's natural frequency (empty if none).
 
     At zero speed the natural frequency itself; at forward speed every root on the RAO's ω range (in
-    following seas there may be two).
+    following seas there may be two). ``encounter`` [rad/s], shape (omega, heading, speed), is
+    ``rao.encounter_omega.values`` if the caller already has it (it is computed on each access).
     """
     tn = rao.natural_periods.get(dof, np.nan)
     if not np.isfinite(tn):
         return np.empty(0)
-    f = np.abs(rao.encounter_omega.values[:, heading_index, speed_index]) - 2 * np.pi / tn
+    encounter = rao.encounter_omega.values if encounter is None else encounter
+    f = np.abs(encounter[:, heading_index, speed_index]) - 2 * np.pi / tn
     w = rao.omega
     i = np.flatnonzero(np.sign(f[:-1]) * np.sign(f[1:]) < 0)  # strict sign changes; roots on a node once
     return np.sort(np.concatenate([w[f == 0], w[i] - f[i] * (w[i + 1] - w[i]) / (f[i + 1] - f[i])]))
 
 
-def _mark_peaks(ax, rao, dof, j, speed_index, values, color) -> None:
-    """A small marker on the amplitude curve where the encounter frequency is the natural frequency."""
-    for w in resonance_omegas(rao, dof, j, speed_index):
-        amp = np.interp(w, rao.omega, _amplitude(values, dof)[0])
-        ax.plot(2 * np.pi / w, amp, "v", color=color, ms=5, mec="k", mew=0.5)
+def _mark_peaks(ax, rao, dof, j, speed_index, values, color, encounter=None) -> None:
+    """Small markers on the amplitude curve where the encounter frequency is the natural frequency.
+
+    ``encounter`` is ``rao.encounter_omega.values`` when the caller has it (it is computed per call).
+    """
+    w = resonance_omegas(rao, dof, j, speed_index, encounter=encounter)
+    if w.size:  # one artist for all the markers of a curve
+        ax.plot(2 * np.pi / w, np.interp(w, rao.omega, _amplitude(values, dof)[0]), "v", color=color, ms=5,
+                mec="k", mew=0.5, ls="none")
 
 
 def plot_rao(rao, path, *, dofs=("heave", "roll", "pitch"), headings_deg=None, speed_index: int = 0,
@@ -137,12 +143,13 @@ def plot_rao(rao, path, *, dofs=("heave", "roll", "pitch"), headings_deg=None, s
     amplitude curve by a small triangle where its encounter frequency equals the natural frequency
     (:func:`resonance_omegas`; at forward speed this moves with heading).
     """
-    plt = _pyplot()
     # fixed margins (no layout engine: measuring every label costs more than drawing the figure)
-    fig, axes = plt.subplots(2, len(dofs), figsize=(3.3 * len(dofs), 5.6), sharex=True, squeeze=False,
-                             gridspec_kw={"left": 0.25 / len(dofs), "right": 0.985, "top": 0.9, "bottom": 0.21,
-                                          "wspace": 0.36, "hspace": 0.1})
+    fig = new_figure((3.3 * len(dofs), 5.6))
+    axes = fig.subplots(2, len(dofs), sharex=True, squeeze=False,
+                        gridspec_kw={"left": 0.25 / len(dofs), "right": 0.985, "top": 0.9, "bottom": 0.21,
+                                     "wspace": 0.36, "hspace": 0.1})
     period = 2 * np.pi / rao.omega
+    encounter = rao.encounter_omega.values
     for col, dof in enumerate(dofs):
         all_values = rao.data.sel(dof=dof).values[:, :, speed_index]
         floor = 0.01 * np.abs(all_values).max()  # phases of responses below 1 % of the peak are noise: not drawn
@@ -153,11 +160,11 @@ def plot_rao(rao, path, *, dofs=("heave", "roll", "pitch"), headings_deg=None, s
             line, = axes[0, col].plot(period, amp, lw=1.2, label=label)
             shown = np.abs(values) >= floor
             axes[1, col].plot(period[shown], np.rad2deg(np.angle(values[shown])), ".", ms=2, color=line.get_color())
-            _mark_peaks(axes[0, col], rao, dof, j, speed_index, values, line.get_color())
+            _mark_peaks(axes[0, col], rao, dof, j, speed_index, values, line.get_color(), encounter)
         tn = rao.natural_periods.get(dof, np.nan)
         if np.isfinite(tn) and tn < min(30.0, period.max()):
             axes[0, col].axvline(tn, color="0.4", ls=":", lw=1)
-            axes[0, col].annotate(f"$T_n$ = {tn:.1f} s", (tn, 1.0), xycoords=("data", "axes fraction"),
+            axes[0, col].annotate(f"Tₙ = {tn:.1f} s", (tn, 1.0), xycoords=("data", "axes fraction"),
                                   xytext=(3, -12), textcoords="offset points", fontsize=8, color="0.3")
         axes[0, col].set_title(dof, fontsize=10, y=1.0)
         axes[0, col].set_ylabel(f"amplitude [{unit}]")
@@ -175,9 +182,7 @@ def plot_rao(rao, path, *, dofs=("heave", "roll", "pitch"), headings_deg=None, s
                title="wave heading (180° head seas)", title_fontsize=8)
     speed = rao.speed[speed_index]
     fig.suptitle(title or f"Motion RAOs at U = {speed:.2f} m/s ({speed / 0.514444:.1f} kn)", fontsize=10, y=0.975)
-    save_figure(fig, path)
-    plt.close(fig)
-    return Path(path)
+    return save_figure(fig, path)
 
 
 def plot_rao_comparison(raos: dict, path, *, dof: str = "roll", heading=None, speed_index: int = 0) -> Path:
