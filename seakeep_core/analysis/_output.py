@@ -35,6 +35,17 @@ def write_csv(path: Path, header: list[str], rows) -> Path:
     return path
 
 
+def write_float_csv(path: Path, header: list[str], columns) -> Path:
+    """Write equal-length float columns under a header: the same bytes as :func:`write_csv` (6 significant
+    digits, csv's ``\\r\\n`` line ends), formatted a row at a time (~3× faster for large tables)."""
+    columns = [np.asarray(c, float).tolist() for c in columns]
+    row = ",".join(["%.6g"] * len(columns)) + "\r\n"
+    with open(path, "w", newline="", encoding="utf-8") as fh:
+        csv.writer(fh).writerow(header)
+        fh.write("".join(row % values for values in zip(*columns, strict=True)))
+    return path
+
+
 def write_rao_table(path: Path, motions) -> Path:
     """RAO table, one row per (speed, heading, ω) and two columns per DOF.
 
@@ -52,7 +63,7 @@ def write_rao_table(path: Path, motions) -> Path:
         scale, unit = rao_units(dof in ROTATIONS)
         header += [column(f"{dof}_amplitude", unit), f"{dof}_phase_deg"]
         columns += [scale * np.abs(values[:, d]), np.rad2deg(np.angle(values[:, d]))]
-    return write_csv(path, header, zip(*(np.asarray(c, float).tolist() for c in columns), strict=True))
+    return write_float_csv(path, header, columns)
 
 
 def write_statistics_table(path: Path, statistics: dict, units: dict, ship_headings, speeds) -> Path:
