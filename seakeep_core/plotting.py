@@ -141,33 +141,40 @@ def plot_rao(rao, path, *, dofs=("heave", "roll", "pitch"), headings_deg=None, s
 
     The natural periods (``rao.natural_periods``) are marked by a dotted line with their value, and each
     amplitude curve by a small triangle where its encounter frequency equals the natural frequency
-    (:func:`resonance_omegas`; at forward speed this moves with heading).
+    (:func:`resonance_omegas`; at forward speed this moves with heading). :func:`plot_rao_speeds`
+    draws one such figure per speed faster.
     """
+    return plot_rao_speeds(rao, {speed_index: path}, dofs=dofs, headings_deg=headings_deg,
+                           titles=None if title is None else {speed_index: title})[0]
+
+
+def plot_rao_speeds(rao, paths, *, dofs=("heave", "roll", "pitch"), headings_deg=None, titles=None) -> list[Path]:
+    """:func:`plot_rao` for several speeds: ``paths`` maps a speed index to its PNG file.
+
+    The axes, labels, ticks and legend are built once and only the curves are redrawn per speed (the
+    axes cost more than the curves). ``titles`` optionally maps a speed index to its title. Returns the
+    files written, in the order of ``paths``.
+    """
+    import matplotlib as mpl
+    from matplotlib.lines import Line2D
+
     # fixed margins (no layout engine: measuring every label costs more than drawing the figure)
     fig = new_figure((3.3 * len(dofs), 5.6))
     axes = fig.subplots(2, len(dofs), sharex=True, squeeze=False,
                         gridspec_kw={"left": 0.25 / len(dofs), "right": 0.985, "top": 0.9, "bottom": 0.21,
                                      "wspace": 0.36, "hspace": 0.1})
     period = 2 * np.pi / rao.omega
-    encounter = rao.encounter_omega.values
+    indices = _heading_indices(rao, headings_deg)
+    cycle = mpl.rcParams["axes.prop_cycle"].by_key()["color"]
+    colors = [cycle[k % len(cycle)] for k in range(len(indices))]
     for col, dof in enumerate(dofs):
-        all_values = rao.data.sel(dof=dof).values[:, :, speed_index]
-        floor = 0.01 * np.abs(all_values).max()  # phases of responses below 1 % of the peak are noise: not drawn
-        for j in _heading_indices(rao, headings_deg):
-            values = all_values[:, j]
-            amp, unit = _amplitude(values, dof)
-            label = f"β = {np.rad2deg(rao.heading[j]):.0f}°"
-            line, = axes[0, col].plot(period, amp, lw=1.2, label=label)
-            shown = np.abs(values) >= floor
-            axes[1, col].plot(period[shown], np.rad2deg(np.angle(values[shown])), ".", ms=2, color=line.get_color())
-            _mark_peaks(axes[0, col], rao, dof, j, speed_index, values, line.get_color(), encounter)
         tn = rao.natural_periods.get(dof, np.nan)
         if np.isfinite(tn) and tn < min(30.0, period.max()):
-            axes[0, col].axvline(tn, color="0.4", ls=":", lw=1)
+            axes[0, col].axvline(tn, color="0.4", ls=":", lw=1, label="_tn")
             axes[0, col].annotate(f"Tₙ = {tn:.1f} s", (tn, 1.0), xycoords=("data", "axes fraction"),
                                   xytext=(3, -12), textcoords="offset points", fontsize=8, color="0.3")
         axes[0, col].set_title(dof, fontsize=10, y=1.0)
-        axes[0, col].set_ylabel(f"amplitude [{unit}]")
+        axes[0, col].set_ylabel(f"amplitude [{_amplitude(np.zeros(1), dof)[1]}]")
         axes[1, col].set_ylabel("phase [deg] (where ≥ 1 % of peak)", fontsize=8)
         axes[1, col].set_xlabel("wave period [s]")
         axes[1, col].set_ylim(-180, 180)
@@ -176,13 +183,39 @@ def plot_rao(rao, path, *, dofs=("heave", "roll", "pitch"), headings_deg=None, s
         for ax in axes[:, col]:
             ax.grid(True, alpha=0.3)
             ax.tick_params(labelsize=8)
-    axes[0, 0].plot([], [], "v", color="0.6", mec="k", mew=0.5, ms=5, label="|ωe| = ωn")
-    handles, labels = axes[0, 0].get_legend_handles_labels()
+    handles = [Line2D([], [], lw=1.2, color=c) for c in colors]
+    handles.append(Line2D([], [], marker="v", ls="none", color="0.6", mec="k", mew=0.5, ms=5))
+    labels = [f"β = {np.rad2deg(rao.heading[j]):.0f}°" for j in indices] + ["|ωe| = ωn"]
     fig.legend(handles, labels, loc="lower center", ncols=len(labels), fontsize=8, frameon=False,
                title="wave heading (180° head seas)", title_fontsize=8)
-    speed = rao.speed[speed_index]
-    fig.suptitle(title or f"Motion RAOs at U = {speed:.2f} m/s ({speed / 0.514444:.1f} kn)", fontsize=10, y=0.975)
-    return save_figure(fig, path)
+    encounter = rao.encounter_omega.values
+    written = []
+    for speed_index, path in paths.items():
+        curves = _draw_rao_curves(axes, rao, dofs, indices, colors, speed_index, encounter)
+        speed = rao.speed[speed_index]
+        title = (titles or {}).get(speed_index) or f"Motion RAOs at U = {speed:.2f} m/s ({speed / 0.514444:.1f} kn)"
+        suptitle = fig.suptitle(title, fontsize=10, y=0.975)
+        written.append(save_figure(fig, path))
+        for artist in [*curves, suptitle]:
+            artist.remove()
+    return written
+
+
+def _draw_rao_curves(axes, rao, dofs, indices, colors, speed_index, encounter) -> list:
+    """The amplitude, phase and resonance-marker artists of one speed (returned, to be removed after saving)."""
+    period = 2 * np.pi / rao.omega
+    for col, dof in enumerate(dofs):
+        all_values = rao.data.sel(dof=dof).values[:, :, speed_index]
+        floor = 0.01 * np.abs(all_values).max()  # phases of responses below 1 % of the peak are noise: not drawn
+        for j, color in zip(indices, colors, strict=True):
+            values = all_values[:, j]
+            axes[0, col].plot(period, _amplitude(values, dof)[0], lw=1.2, color=color)
+            shown = np.abs(values) >= floor
+            axes[1, col].plot(period[shown], np.rad2deg(np.angle(values[shown])), ".", ms=2, color=color)
+            _mark_peaks(axes[0, col], rao, dof, j, speed_index, values, color, encounter)
+        axes[0, col].relim()  # the amplitude scale of this speed (the limits of a previous one forgotten)
+        axes[0, col].autoscale_view(scalex=False)
+    return [line for ax in axes.flat for line in ax.lines if line.get_label() != "_tn"]
 
 
 def plot_rao_comparison(raos: dict, path, *, dof: str = "roll", heading=None, speed_index: int = 0) -> Path:

@@ -129,11 +129,12 @@ def _motion_outputs(analysis, result, out):
     if analysis.output["netcdf"]:
         write_motions_netcdf(out / "motions.nc", result.motions)
     if analysis.output["plots"]:
-        from ..plotting import plot_rao
+        from ..plotting import plot_rao_speeds
 
-        for s, u in enumerate(result.motions.speed):
-            plot_rao(result.motions, out / f"rao_{ms_to_knots(u):.0f}kn.png", dofs=("heave", "roll", "pitch"),
-                     speed_index=s, title=f"{analysis.vessel_name}: motion RAOs at {ms_to_knots(u):.1f} kn")
+        speeds = ms_to_knots(result.motions.speed)
+        plot_rao_speeds(result.motions, {s: out / f"rao_{u:.0f}kn.png" for s, u in enumerate(speeds)},
+                        dofs=("heave", "roll", "pitch"),
+                        titles={s: f"{analysis.vessel_name}: motion RAOs at {u:.1f} kn" for s, u in enumerate(speeds)})
 
 
 def _responses(analysis, result, out):

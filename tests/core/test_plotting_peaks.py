@@ -56,3 +56,19 @@ def test_resonances_at_forward_speed_satisfy_the_encounter_relation(tmp_path):
     beam = resonance_omegas(rao, "roll", 2, 1)  # β = 90°: ωe = ω
     assert beam.size == 1 and beam[0] == pytest.approx(wn, rel=1e-6)
     assert plot_rao(rao, tmp_path / "rao.png", speed_index=1).stat().st_size > 0
+
+
+def test_figures_of_several_speeds_equal_one_figure_per_speed(tmp_path):
+    """plot_rao_speeds reuses one figure's axes for every speed: each PNG must have the same pixels as
+    plot_rao drawing that speed alone in a new figure (exact; so nothing of a previous speed — curves,
+    markers, amplitude scale, title — is left behind)."""
+    import matplotlib.image as mpimg
+
+    from seakeep_core.plotting import plot_rao_speeds
+
+    rao = _rao([0.0, 6.0])
+    together = plot_rao_speeds(rao, {0: tmp_path / "a0.png", 1: tmp_path / "a1.png"},
+                               titles={0: "at rest", 1: "6 m/s"})
+    for s, title in enumerate(("at rest", "6 m/s")):
+        alone = plot_rao(rao, tmp_path / f"b{s}.png", speed_index=s, title=title)
+        np.testing.assert_array_equal(mpimg.imread(together[s]), mpimg.imread(alone))
