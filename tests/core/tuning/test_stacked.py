@@ -141,26 +141,20 @@ def test_common_grid_is_as_accurate_as_each_own_grid(linear):
 
 
 def test_theta_is_smooth_on_the_common_grid(linear):
-    """θ = Var0·dV/dVar on the refined (common) grid with relative steps 1e-2 and 1e-3 agree within 1e-3 of
-    the statistic (O(h²) truncation), for a stacked (kxx) and a per-value (gmt) parameter. Brute-force contrast:
-    the same central difference with each model on its own refined grid (the grid moving with the value) changes
-    by more than 5 % of the statistic between the two steps (measured for GMT: θ 0.130 and 0.159, V 0.141 rad;
-    common grid 0.14917 and 0.14913)."""
+    """θ = Var0·dV/dVar on the refined (common) grid with relative steps 1e-3 and 3e-4 agree within 1e-3 of
+    the statistic, for a stacked (kxx) and a per-value (gmt) parameter: on a fixed grid V is smooth in the
+    parameter, so only the O(h²) truncation separates them. Its size, measured on a 3000-point uniform grid: kxx θ
+    −0.51204 at 1e-2 and −0.51027 at 1e-3 (c h² with c ≈ −18, so ~2e-5 between 1e-3 and 3e-4; V 0.1407 rad).
+    (Each model on its own refined grid no longer jitters either since the refinement equidistributes its points:
+    GMT θ 0.1543 and 0.1537 at 1e-2 and 1e-3; the common grid is what lets the values share one stacked solve.)"""
     sea = sk.SeaState.from_components([(sk.spectrum("jonswap", hs=3.0, tp=14.0), 0.0, None)])
     kwargs = {"responses": ["roll"], "ship_headings_deg": [240.0], "speed": SPEED}
     parameters = {"kxx": [6.1], "gmt": [0.71]}
-    coarse = sweep(linear, parameters, sea, relative_step=1e-2, **kwargs)
-    small = sweep(linear, parameters, sea, relative_step=1e-3, **kwargs)
+    coarse = sweep(linear, parameters, sea, relative_step=1e-3, **kwargs)
+    small = sweep(linear, parameters, sea, relative_step=3e-4, **kwargs)
     scale = np.abs(coarse.base.values)
     assert np.all(np.abs(coarse.theta.values - small.theta.values) <= 1e-3 * scale)
     assert np.all(np.abs(coarse.theta.values) > 1e-2 * scale)  # a real sensitivity, not zero against zero
-    args = (["roll"], [sea], np.deg2rad([240.0]), SPEED, "p90_max", 10800.0)
-    own = []
-    for rel in (1e-2, 1e-3):
-        h = rel * 0.71
-        a, b = (grid_statistics(linear.with_values({"gmt": 0.71 + s * h}), *args)[0, 0, 0] for s in (-1, 1))
-        own.append(0.71 * (b - a) / (2 * h))
-    assert abs(own[0] - own[1]) > 0.05 * scale.item()
 
 
 def test_identify_stacked_scan_equals_value_by_value(linear):
