@@ -98,7 +98,12 @@ def _file_command(args, path, load, run) -> int:
     check_output_directory(out, overwrite=args.overwrite)  # refuse before loading anything
     loaded = load(path)
     with ProgressReporter(enabled=not args.quiet) as bar:
-        files = run(loaded, out, progress=bar, overwrite=args.overwrite)
+        try:
+            files = run(loaded, out, progress=bar, overwrite=args.overwrite)
+        except SeakeepError as error:  # a value found wrong while running: name the file it came from
+            if path.name not in str(error):
+                error.args = (f"{path}: {error}",)
+            raise
     return _wrote(out, files)
 
 

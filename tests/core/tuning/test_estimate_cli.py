@@ -193,3 +193,15 @@ def test_tune_never_replaces_a_folder_it_did_not_write(tmp_path, capsys):
     assert main(["tune", str(path), "--quiet"]) == 2
     assert "seakeep did not write" in capsys.readouterr().err
     assert (out / "notes.txt").read_text(encoding="utf-8") == "mine"
+
+
+def test_a_range_reaching_negative_gm_names_the_file_and_the_value(tmp_path, capsys, values):
+    """Identify mode with a GMT range down to −1 m (the barge capsizes there): exit 2, the message names the tune
+    file, the parameter and the value, and nothing is written."""
+    params = '\n[[parameter]]\nname = "gmt"\nrange = [-1.0, 15.0]\n'
+    path = _write(tmp_path, HEAD + params + _measurements(values) + "\n[identify]\nn_scan = 5\n",
+                  mode="identify")
+    assert main(["tune", str(path), "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert "Traceback" not in err and str(path) in err and "gmt" in err.lower() and "-1" in err, err
+    assert not (tmp_path / "twin-results").exists()
