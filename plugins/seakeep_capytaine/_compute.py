@@ -23,6 +23,7 @@ import xarray as xr
 import seakeep_core
 from seakeep_core import HydroDB, HydroDBError, PluginError, SeakeepWarning
 
+from ._bands import Band, join_change, merge_bands, split_bands
 from ._engine import from_capytaine_dataset
 from ._hullfile import HullSpec, load_hull_file
 from ._mesh import HullMesh, build_hull_mesh
@@ -70,12 +71,17 @@ def _hydrostatics(cpt, spec: HullSpec, mesh: HullMesh) -> tuple[np.ndarray, dict
     return stiffness, particulars
 
 
-def _problems(cpt, spec: HullSpec, body) -> list:
-    """Radiation (6 DOFs) and diffraction (every heading) problems, grouped by frequency."""
+def _problems(cpt, spec: HullSpec, body, omegas=None) -> list:
+    """Radiation (6 DOFs) and diffraction (every heading) problems, grouped by frequency.
+
+    ``omegas`` [rad/s]: these frequencies only, without ω = 0 / ∞ (default: the spec's, with them).
+    """
     common = {"body": body, "water_depth": spec.water_depth, "rho": spec.rho, "g": spec.g}
     extra = [w for w, wanted in ((0.0, spec.zero_frequency), (np.inf, spec.infinite_frequency)) if wanted]
+    if omegas is not None:
+        extra = []
     problems = []
-    for omega in spec.omega:
+    for omega in spec.omega if omegas is None else omegas:
         problems += [cpt.RadiationProblem(omega=float(omega), radiating_dof=d, **common) for d in _CPT_DOFS]
         problems += [cpt.DiffractionProblem(omega=float(omega), wave_direction=float(b), **common)
                      for b in spec.heading]
@@ -99,12 +105,13 @@ def default_jobs() -> int:
 def _chunks(problems: list, n_jobs: int, n_reports: int = 10) -> list[list]:
     """Problems in about ``n_reports`` batches of whole frequencies (a multiple of ``n_jobs`` each).
 
-    Capytaine reuses the influence matrices and their LU factors within one frequency, so a frequency
-    is never split; batches of ``n_jobs`` frequencies keep every process busy.
+    Capytaine reuses the influence matrices and their LU factors within one frequency (of one body), so a
+    frequency is never split; batches of ``n_jobs`` frequencies keep every process busy. Problems given
+    grouped by body and frequency keep their order.
     """
-    by_omega: dict[float, list] = {}
+    by_omega: dict[tuple, list] = {}
     for problem in problems:
-        by_omega.setdefault(float(problem.omega), []).append(problem)
+        by_omega.setdefault((id(problem.body), float(problem.omega)), []).append(problem)
     groups = list(by_omega.values())
     size = n_jobs * max(1, math.ceil(len(groups) / (n_reports * n_jobs)))
     return [[p for g in groups[i:i + size] for p in g] for i in range(0, len(groups), size)]
@@ -212,23 +219,63 @@ def compute_hydrodb(spec: HullSpec, *, progress: Callable[[int, int], None] | No
     """
     cpt = _capytaine()
     start = time.perf_counter()
-    mesh = build_hull_mesh(spec) if mesh is None else mesh
-    body = _body(cpt, spec, mesh)
+    bands = split_bands(spec) if mesh is None else [Band(spec=spec, check_omega=None)]
+    meshes = [build_hull_mesh(b.spec) for b in bands] if mesh is None else [mesh]
+    bodies = [_body(cpt, b.spec, m) for b, m in zip(bands, meshes, strict=True)]
+    for band, body in zip(bands, bodies, strict=True):
+        _check_wavelength(band.spec, body, spec.path)
+    stiffness, particulars = _hydrostatics(cpt, spec, meshes[0])
+    n_jobs = default_jobs() if n_jobs is None else int(n_jobs)
+    groups = []  # per band: its own problems, then those at the next band's first frequency (the join check)
+    for band, body in zip(bands, bodies, strict=True):
+        check = [] if band.check_omega is None else _problems(cpt, band.spec, body, [band.check_omega])
+        groups.append((_problems(cpt, band.spec, body), check))
+    results = _solve(cpt, [p for own, check in groups for p in own + check], progress, n_jobs)
+    datasets, checks, at = [], [], 0  # _solve keeps the order of problems grouped by body and frequency
+    for own, check in groups:
+        datasets.append(cpt.assemble_dataset(results[at:at + len(own)], hydrostatics=False))
+        checks.append(cpt.assemble_dataset(results[at + len(own):at + len(own) + len(check)], hydrostatics=False)
+                      if check else None)
+        at += len(own) + len(check)
+    joins = _joins(spec, bands, datasets, checks)
+    source = {"engine": "capytaine", "file": spec.path, "capytaine_version": cpt.__version__,
+              "hull_kind": spec.kind, "hull_panels": ", ".join(str(m.hull.nb_faces) for m in meshes),
+              "lid_panels": ", ".join(str(0 if m.lid is None else m.lid.nb_faces) for m in meshes),
+              "mesh_symmetry": ", ".join("port_starboard+fore_aft" if m.fore_aft else "port_starboard"
+                                         for m in meshes),
+              "compute_seconds": f"{time.perf_counter() - start:.1f}", "compute_jobs": n_jobs}
+    if len(bands) > 1:
+        source["mesh_bands"] = "; ".join(
+            f"omega {b.spec.omega[0]:.4g}-{b.spec.omega[-1]:.4g} rad/s: {m.hull.nb_faces} hull + "
+            f"{0 if m.lid is None else m.lid.nb_faces} lid panels" for b, m in zip(bands, meshes, strict=True))
+        source["band_joins"] = joins
+    return to_hydrodb(merge_bands(datasets), spec, meshes[0], stiffness, particulars, source=source)
+
+
+def _check_wavelength(spec: HullSpec, body, where) -> None:
+    """Warn when the shortest wave of ``spec`` is shorter than Capytaine's resolution of ``body``'s mesh."""
     shortest = 2 * np.pi * spec.g / float(np.max(spec.omega)) ** 2
     if shortest < body.minimal_computable_wavelength:
-        warnings.warn(f"{spec.path}: the shortest wave ({shortest:.3g} m at omega = {np.max(spec.omega):.3g} "
+        warnings.warn(f"{where}: the shortest wave ({shortest:.3g} m at omega = {np.max(spec.omega):.3g} "
                       f"rad/s) is shorter than the mesh resolves ({body.minimal_computable_wavelength:.3g} m, "
                       "8 panel radii); refine [mesh] panel_size or lower omega_max", SeakeepWarning,
-                      stacklevel=3)
-    stiffness, particulars = _hydrostatics(cpt, spec, mesh)
-    n_jobs = default_jobs() if n_jobs is None else int(n_jobs)
-    results = _solve(cpt, _problems(cpt, spec, body), progress, n_jobs)
-    ds = cpt.assemble_dataset(results, hydrostatics=False)
-    source = {"engine": "capytaine", "file": spec.path, "capytaine_version": cpt.__version__,
-              "hull_kind": spec.kind, "hull_panels": mesh.hull.nb_faces,
-              "lid_panels": 0 if mesh.lid is None else mesh.lid.nb_faces,
-              "compute_seconds": f"{time.perf_counter() - start:.1f}", "compute_jobs": n_jobs}
-    return to_hydrodb(ds, spec, mesh, stiffness, particulars, source=source)
+                      stacklevel=4)
+
+
+def _joins(spec: HullSpec, bands, datasets, checks) -> str:
+    """Describe (and warn beyond ``[mesh] band_tolerance``) the change of A, B, |F| at each band join."""
+    parts = []
+    for band, upper, check in zip(bands, datasets[1:], checks, strict=False):
+        change = join_change(check, upper, band.check_omega)
+        text = f"omega {band.check_omega:.4g} rad/s: " + ", ".join(
+            f"{label} {value:.2%} ({dof})" for label, (value, dof) in zip("ABF", change.values(), strict=True))
+        parts.append(text)
+        if max(value for value, _ in change.values()) > spec.mesh.band_tolerance:
+            warnings.warn(f"{spec.path}: at the band join {text} (largest relative change of a diagonal A, B or "
+                          f"a DOF's |F| between the two meshes) exceeds [mesh] band_tolerance = "
+                          f"{spec.mesh.band_tolerance:g}; refine the lower band's mesh or move the join lower",
+                          SeakeepWarning, stacklevel=3)
+    return "; ".join(parts)
 
 
 def compute_hull_file(hull_file, out=None, *, progress: Callable[[int, int], None] | None = None,

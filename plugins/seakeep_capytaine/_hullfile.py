@@ -8,6 +8,7 @@ metres, frequencies rad/s, periods s, headings degrees (``*_deg`` keys) at this 
 from __future__ import annotations
 
 import difflib
+import itertools
 import math
 import tomllib
 from pathlib import Path
@@ -22,7 +23,8 @@ _KEYS: dict[str, dict[str, tuple[str, ...]]] = {
     "hull": {"box": ("kind", "name", "length", "beam", "draft", "depth"),
              "wigley": ("kind", "name", "length", "beam", "draft", "depth", "a2", "a4", "alpha"),
              "offsets": ("kind", "name", "file", "scale", "draft", "lpp", "depth")},
-    "mesh": {"": ("panel_size", "nx", "ny", "nz", "n_girth", "lid", "lid_z", "lid_panel_size")},
+    "mesh": {"": ("panel_size", "nx", "ny", "nz", "n_girth", "lid", "lid_z", "lid_panel_size", "symmetry", "band",
+                  "band_tolerance")},
     "environment": {"": ("rho", "g", "water_depth")},
     "frequencies": {"": ("omega", "omega_min", "omega_max", "n", "period", "period_min", "period_max",
                          "ranges", "zero", "infinite")},
@@ -33,9 +35,36 @@ _KEYS: dict[str, dict[str, tuple[str, ...]]] = {
 }
 
 
+SYMMETRIES = ("auto", "port_starboard", "both")
+_BAND_KEYS = ("omega_min", "panel_size", "nx", "ny", "nz", "n_girth", "lid_z", "lid_panel_size")
+
+
+@attrs.frozen(kw_only=True)
+class MeshBand:
+    """``[[mesh.band]]``: a mesh of its own for the frequencies ω ≥ ``omega_min`` [rad/s] (lengths [m]).
+
+    Keys not given are the ``[mesh]`` table's, except ``lid_z``, whose default follows the band's own
+    panel size and highest frequency.
+    """
+
+    omega_min: float
+    panel_size: float | None = None
+    nx: int | None = None
+    ny: int | None = None
+    nz: int | None = None
+    n_girth: int | None = None
+    lid_z: float | None = None
+    lid_panel_size: float | None = None
+
+
 @attrs.frozen(kw_only=True)
 class MeshOptions:
-    """Panel sizes/counts and lid settings (all lengths [m]; ``None`` = derived default)."""
+    """Panel sizes/counts, lid, symmetry and frequency bands (lengths [m]; ``None`` = derived default).
+
+    ``symmetry``: ``"auto"`` (quarter mesh when the hull allows it), ``"port_starboard"`` (half mesh) or
+    ``"both"`` (quarter mesh required). ``bands``: finer meshes for higher frequencies, increasing
+    ``omega_min``; ``band_tolerance`` [-] is the relative change of A, B, |F| accepted at a band join.
+    """
 
     panel_size: float | None = None
     nx: int | None = None
@@ -45,6 +74,9 @@ class MeshOptions:
     lid: bool = True
     lid_z: float | None = None
     lid_panel_size: float | None = None
+    symmetry: str = "auto"
+    bands: tuple[MeshBand, ...] = ()
+    band_tolerance: float = 0.05
 
 
 @attrs.frozen(kw_only=True)
@@ -385,14 +417,13 @@ def load_hull_file(path: str | Path) -> HullSpec:
     if geometry.get("depth") is not None and geometry["depth"] < geometry["draft"]:
         raise h.fail("depth", hull["depth"], f"a hull depth >= draft = {geometry['draft']:g} m")
 
-    m = _Reader(path, "mesh", data.get("mesh", {}))
-    mesh = MeshOptions(panel_size=m.number("panel_size", minimum=0.0), nx=m.integer("nx"),
-                       ny=m.integer("ny"), nz=m.integer("nz"), n_girth=m.integer("n_girth"),
-                       lid=m.boolean("lid", True), lid_z=m.number("lid_z"),
-                       lid_panel_size=m.number("lid_panel_size", minimum=0.0))
-    if mesh.lid_z is not None and not -geometry["draft"] < mesh.lid_z <= 0:
-        raise m.fail("lid_z", mesh.lid_z, f"a lid elevation in (-draft, 0] = (-{geometry['draft']:g}, 0] m "
-                     "relative to the waterline")
+    mesh_table = data.get("mesh", {})
+    m = _Reader(path, "mesh", mesh_table)
+    symmetry = mesh_table.get("symmetry", "auto")
+    if symmetry not in SYMMETRIES:
+        raise m.fail("symmetry", symmetry, f"one of {', '.join(map(repr, SYMMETRIES))}")
+    mesh = MeshOptions(**_mesh_sizes(m, geometry["draft"]), lid=m.boolean("lid", True), symmetry=symmetry,
+                       band_tolerance=m.number("band_tolerance", 0.05, minimum=0.0))
 
     e = _Reader(path, "environment", data.get("environment", {}))
     rho = e.number("rho", 1025.0, minimum=0.0)
@@ -423,11 +454,55 @@ def load_hull_file(path: str | Path) -> HullSpec:
         raise out.fail("file", out_file, "a netCDF file name ending in .nc")
 
     conditions = _conditions(path, data.get("conditions"), kind, geometry, water_depth)
+    if "band" in mesh_table:
+        mesh = attrs.evolve(mesh, bands=_bands(path, mesh_table["band"], omega, geometry["draft"]))
+        if conditions:
+            raise AnalysisFileError(f"{path}: [[mesh.band]] cannot be combined with [conditions] (give one mesh "
+                                    "for a draft × trim set)")
     return HullSpec(path=path, name=name, kind=kind, mesh=mesh, rho=rho, g=g, water_depth=water_depth, **conditions,
                     omega=omega, zero_frequency=f.boolean("zero", True),
                     infinite_frequency=f.boolean("infinite", True), heading=heading,
                     reference_point=reference_point, cog=b.vector("cog", 3), mass=mass,
                     radii_of_gyration=radii, output=(folder / out_file), **geometry)
+
+
+def _mesh_sizes(r: _Reader, draft: float) -> dict:
+    """Panel size/counts and lid position of ``[mesh]`` or one ``[[mesh.band]]``."""
+    sizes = {"panel_size": r.number("panel_size", minimum=0.0), "nx": r.integer("nx"), "ny": r.integer("ny"),
+             "nz": r.integer("nz"), "n_girth": r.integer("n_girth"), "lid_z": r.number("lid_z"),
+             "lid_panel_size": r.number("lid_panel_size", minimum=0.0)}
+    if sizes["lid_z"] is not None and not -draft < sizes["lid_z"] <= 0:
+        raise r.fail("lid_z", sizes["lid_z"], f"a lid elevation in (-draft, 0] = (-{draft:g}, 0] m relative to "
+                     "the waterline")
+    return sizes
+
+
+def _bands(path: Path, value, omega: np.ndarray, draft: float) -> tuple[MeshBand, ...]:
+    """``[[mesh.band]]`` tables → bands of increasing ``omega_min``, each holding at least one frequency."""
+    if not isinstance(value, list) or not value or not all(isinstance(v, dict) for v in value):
+        raise AnalysisFileError(f"{path}: [mesh] band = {value!r}: expected [[mesh.band]] tables "
+                                "(omega_min = ..., panel_size = ...)")
+    bands = []
+    for i, table in enumerate(value):
+        r = _Reader(path, f"mesh.band] [{i}", table)
+        unknown = sorted(set(table) - set(_BAND_KEYS))
+        if unknown:
+            hint = difflib.get_close_matches(unknown[0], _BAND_KEYS, n=1)
+            raise AnalysisFileError(f"{path}: unknown key [[mesh.band]] {unknown[0]} (band {i})"
+                                    + (f" (did you mean {hint[0]!r}?)" if hint else "")
+                                    + f"; expected one of {', '.join(_BAND_KEYS)}")
+        low = r.number("omega_min", minimum=float(omega[0]), required=True)
+        if bands and low <= bands[-1].omega_min:
+            raise r.fail("omega_min", low, f"a frequency above the previous band's {bands[-1].omega_min:g} rad/s "
+                         "(bands in increasing omega_min)")
+        if not np.any(omega >= low):
+            raise r.fail("omega_min", low, f"a frequency <= the highest of [frequencies], {omega[-1]:g} rad/s")
+        bands.append(MeshBand(omega_min=low, **_mesh_sizes(r, draft)))
+    for lower, upper in itertools.pairwise([*bands, None]):
+        if upper is not None and not np.any((omega >= lower.omega_min) & (omega < upper.omega_min)):
+            raise AnalysisFileError(f"{path}: [[mesh.band]] omega_min = {lower.omega_min:g} rad/s holds no frequency "
+                                    f"of [frequencies] below the next band's {upper.omega_min:g} rad/s")
+    return tuple(bands)
 
 
 def _conditions(path: Path, table, kind: str, geometry: dict, water_depth: float) -> dict:

@@ -4,7 +4,10 @@ Hulls are generated directly as their immersed part, one side only (y ≥ 0), in
 the aft perpendicular, y to port, z up from the keel) and then moved to Capytaine's frame, whose
 origin is the reference point's (x, 0) on the still waterline (z = 0 at the free surface). The
 port side comes from Capytaine's ``ReflectionSymmetricMesh`` (plane xOz), which also halves the
-solver cost. Panels are quadrilaterals with outward normals (into the water).
+solver cost. A fore/aft symmetric hull (box, Wigley) with the reference point at midship is kept as
+its forward quarter and reflected twice (planes xOz and yOz, nested): the influence matrices split
+into four blocks, about 4× less assembly and 16× less LU work than the full mesh (``[mesh] symmetry``,
+docs/hydro-compute.md). Panels are quadrilaterals with outward normals (into the water).
 """
 
 from __future__ import annotations
@@ -28,7 +31,7 @@ class HullMesh:
     Attributes
     ----------
     hull : capytaine ReflectionSymmetricMesh
-        Immersed hull (both sides).
+        Immersed hull (both sides; a nested quarter mesh when ``fore_aft``).
     lid : capytaine mesh or None
         Lid on the interior waterplane for irregular-frequency removal.
     origin : ndarray, shape (3,)
@@ -37,6 +40,8 @@ class HullMesh:
         Reference point (rotation centre) [m, ship axes].
     lpp, beam, draft : float
         Length between perpendiculars, maximum immersed breadth and draft [m].
+    fore_aft : bool
+        Whether hull and lid are stored as a quarter reflected about yOz (midship) as well as xOz.
     """
 
     hull: object
@@ -46,6 +51,7 @@ class HullMesh:
     lpp: float
     beam: float
     draft: float
+    fore_aft: bool = False
 
 
 def _grid_faces(n: int, m: int, offset: int = 0) -> np.ndarray:
@@ -340,8 +346,8 @@ def build_hull_mesh(spec: HullSpec) -> HullMesh:
     reference = np.asarray(spec.reference_point if spec.reference_point is not None
                            else (lpp / 2, 0.0, spec.draft), dtype=float)
     origin = np.array([reference[0], 0.0, spec.draft])
-    half = cpt.Mesh(vertices - origin, faces, name=f"{spec.name} (starboard half)", auto_check=False)
-    hull = cpt.ReflectionSymmetricMesh(half, plane="xOz", name=spec.name)
+    fore_aft = _fore_aft(spec, reference, vertices, faces)
+    hull = _symmetric(cpt, vertices - origin, faces, fore_aft, spec.name)
     lid = None
     if m.lid:
         lid_size = m.lid_panel_size or size
@@ -349,8 +355,51 @@ def build_hull_mesh(spec: HullSpec) -> HullMesh:
                               else default_lid_z(spec, lpp, vertices[:, 1].max(), lid_size))
         x, y = waterline(lid_z)
         lid_vertices, lid_faces = lid_half(x, y, lid_z, lid_size)
-        lid = cpt.ReflectionSymmetricMesh(
-            cpt.Mesh(lid_vertices - origin, lid_faces, name=f"{spec.name} lid (starboard half)", auto_check=False),
-            plane="xOz", name=f"{spec.name} lid")
+        lid = _symmetric(cpt, lid_vertices - origin, lid_faces, fore_aft, f"{spec.name} lid")
     return HullMesh(hull=hull, lid=lid, origin=origin, reference_point=reference, lpp=float(lpp),
-                    beam=2.0 * float(vertices[:, 1].max()), draft=spec.draft)
+                    beam=2.0 * float(vertices[:, 1].max()), draft=spec.draft, fore_aft=fore_aft)
+
+
+def _fore_aft(spec: HullSpec, reference: np.ndarray, vertices: np.ndarray, faces: np.ndarray) -> bool:
+    """Whether to mesh a quarter reflected about midship too (``[mesh] symmetry``, see the module doc).
+
+    ``"auto"`` uses it when the hull kind is fore/aft symmetric (box, Wigley), the reference point is
+    at midship (|x_ref − L/2| ≤ 1e-9 L) and the half mesh has a station at midship (an even number of
+    panels along the length, so that no panel straddles the plane); ``"both"`` requires it (an
+    :class:`AnalysisFileError` names what is missing); ``"port_starboard"`` never uses it.
+    """
+    mode = spec.mesh.symmetry
+    if mode == "port_starboard":
+        return False
+    reason = None
+    if spec.kind not in ("box", "wigley"):
+        reason = f"hull kind {spec.kind!r} is not fore/aft symmetric (box and wigley are)"
+    elif abs(reference[0] - spec.length / 2) > 1e-9 * spec.length:
+        reason = (f"the reference point x = {reference[0]:g} m is not at midship (L/2 = {spec.length / 2:g} m): "
+                  "the rigid-body modes would not be symmetric")
+    elif not _splits_at(vertices, faces, spec.length / 2, 1e-9 * spec.length):
+        reason = ("a panel straddles midship (an odd number of panels along the length); give an even [mesh] nx "
+                  "or a panel_size dividing L/2")
+    if reason is not None and mode == "both":
+        raise AnalysisFileError(f"{spec.path}: [mesh] symmetry = 'both' (port/starboard and fore/aft): {reason}")
+    return reason is None
+
+
+def _splits_at(vertices: np.ndarray, faces: np.ndarray, x_mid: float, tol: float) -> bool:
+    """True when every panel lies on one side of the plane x = ``x_mid`` [m] (vertices within ``tol``)."""
+    x = vertices[faces, 0]
+    return bool(np.all((x.min(axis=1) >= x_mid - tol) | (x.max(axis=1) <= x_mid + tol)))
+
+
+def _symmetric(cpt, vertices: np.ndarray, faces: np.ndarray, fore_aft: bool, name: str):
+    """The starboard half (y ≥ 0, Capytaine frame) as a ReflectionSymmetricMesh, or its forward quarter (x ≥ 0)
+    reflected about xOz then yOz (nested) when ``fore_aft``."""
+    if not fore_aft:
+        return cpt.ReflectionSymmetricMesh(cpt.Mesh(vertices, faces, name=f"{name} (starboard half)",
+                                                    auto_check=False), plane="xOz", name=name)
+    keep = faces[vertices[faces, 0].mean(axis=1) > 0]
+    used, index = np.unique(keep, return_inverse=True)
+    quarter = cpt.Mesh(vertices[used], index.reshape(keep.shape), name=f"{name} (starboard fore quarter)",
+                       auto_check=False)
+    half = cpt.ReflectionSymmetricMesh(quarter, plane="xOz", name=f"{name} (fore half)")
+    return cpt.ReflectionSymmetricMesh(half, plane="yOz", name=name)
