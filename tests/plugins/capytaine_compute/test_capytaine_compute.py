@@ -85,6 +85,8 @@ def test_writes_seakeep_netcdf_with_progress(box):
 
 
 class _Problem:
+    body = None  # one body: _chunks groups problems by (body, frequency)
+
     def __init__(self, omega):
         self.omega = omega
 
