@@ -1,6 +1,7 @@
 """Figure of examples/vessels/barge/README.md: the barge database's heave, roll and pitch damping and excitation.
 
-Radiation damping B33, B44, B55 and excitation |F3|, |F4|, |F5| (three headings) against ω, with the band join
+Radiation damping B33, B44, B55 and excitation |F3|, |F4|, |F5| (three headings; roll and pitch vanish by
+symmetry in head and beam seas respectively and are not drawn on the log scale) against ω, with the band join
 (2.5 m panels below 1.6 rad/s, 1.2 m above), the box's irregular frequencies (which the lid removes) and, if
 given, the values of a coarser mesh at a few frequencies (the convergence check of the README).
 
@@ -68,8 +69,11 @@ def main(database, coarse=None, out=ROOT / "docs" / "figures" / "barge_hydro.png
         ax.axvline(1.6, color="grey", ls="--", lw=0.8)
         ax.plot(irregular, np.zeros_like(irregular), "|", color="tab:purple", ms=6,
                 transform=ax.get_xaxis_transform())
-        ax.grid(alpha=0.3)
+        ax.grid(alpha=0.3, which="both")
         ax.set_xlim(0, omega.max() * 1.02)
+        ax.set_yscale("log")  # the short-wave band is 2-3 decades below the peaks; spikes would show
+        top = max(line.get_ydata().max() for line in ax.get_lines() if len(line.get_ydata()) > 5)
+        ax.set_ylim(top * 1e-4, top * 2)
     axes[0, 0].plot([], [], "|", color="tab:purple", label="irregular frequencies\n(removed by the lid)")
     axes[0, 0].plot([], [], "--", color="grey", lw=0.8, label="band join: 2.5 m | 1.2 m panels")
     axes[0, 0].legend(fontsize=7, loc="upper right")

@@ -92,7 +92,7 @@ def test_hydro_info_shows_grids_variables_and_hydrostatics(repo_root, capsys):
     KM_L = 3 + L²/(12 T) = 315.5 m exactly for a box (its README); 4-digit rounding of the print."""
     assert main(["hydro", "info", str(repo_root / "examples" / "vessels" / "barge" / "barge.nc")]) == 0
     out = capsys.readouterr().out
-    assert "omega: 60 values, 0.1 to 1.6 rad/s" in out and "heading: 25 values, 0 to 180 deg" in out
+    assert "omega: 67 values, 0.1 to 3 rad/s" in out and "heading: 25 values, 0 to 180 deg" in out
     assert "added_mass (speed, omega, influenced_dof, radiating_dof)" in out
     assert "displaced volume = 36000 m³" in out
     km_t = float(out.split("KM_T = ")[1].split()[0])
