@@ -15,21 +15,32 @@ ROOT = Path(__file__).resolve().parents[3]
 SPEED = 8.0 * sk.conventions.KNOT
 
 
-@pytest.fixture(scope="session")
-def barge_transfers():
-    """Roll, pitch and vertical acceleration at the jack-up of the shipped barge at 0 and 8 kn."""
+def _barge_transfers(omega_max=None):
     db = sk.open_hydrodb(ROOT / "examples/vessels/barge/barge.nc")
     lc = sk.LoadingCondition(mass=36.9e6, cog=(75.0, 0.0, 11.51), radii_of_gyration=(25.97, 42.12, 38.40),
                              gmt=13.71, gml=303.99, draft=6.0)
     import warnings
 
+    omegas = None if omega_max is None else db.omega[db.omega <= omega_max + 1e-9]
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", sk.SeakeepWarning)  # zero-speed database: STF forward speed
         rao = sk.solve_motions(db, lc, damping=[sk.damping("linear", fraction={"roll": 0.10})],
-                               speeds=[0.0, SPEED])
+                               speeds=[0.0, SPEED], omegas=omegas)
     responses = [sk.response("motion", dof="roll", label="roll"), sk.response("motion", dof="pitch", label="pitch"),
                  sk.response("point_acceleration", point=(75.0, 0.0, 16.0), axis="z", label="acc_z@jackup")]
     return [r.transfer(rao) for r in responses]
+
+
+@pytest.fixture(scope="session")
+def barge_transfers():
+    """Roll, pitch and vertical acceleration at the jack-up of the shipped barge at 0 and 8 kn (ω to 3 rad/s)."""
+    return _barge_transfers()
+
+
+@pytest.fixture(scope="session")
+def short_transfers():
+    """The same transfers cut at 1.6 rad/s (where the barge database ended before): wave energy lies beyond."""
+    return _barge_transfers(1.6)
 
 
 @pytest.fixture(scope="session")

@@ -10,6 +10,9 @@ error being 0.6 % at most (pitch; with 5° heading steps it was 1.7 %: the headi
 
 from __future__ import annotations
 
+import contextlib
+import warnings
+
 import numpy as np
 import pytest
 
@@ -23,6 +26,15 @@ from seakeep_core.voyage._table import period_ratio
 SPEED = 8.0 * sk.conventions.KNOT  # the route speed, as in conftest.py
 
 DEPARTURES = np.arange("2001-01-02", "2001-01-08", np.timedelta64(1, "D"), dtype="datetime64[s]")
+
+
+@contextlib.contextmanager
+def _no_warning():
+    """No SeakeepWarning inside: the barge's database (to 3 rad/s) covers the test hindcast's spectra (the
+    spectral-tail warning these calls gave when the database ended at 1.6 rad/s is gone)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", sk.SeakeepWarning)
+        yield
 
 
 def _brute_force(route, hindcast, transfers, pack, departures):
@@ -53,7 +65,7 @@ def _brute_force(route, hindcast, transfers, pack, departures):
 
 @pytest.fixture(scope="module")
 def result(route, hindcast, barge_transfers, small_pack):
-    with pytest.warns(sk.SeakeepWarning):
+    with _no_warning():
         return simulate(route, hindcast, barge_transfers, small_pack, departures=DEPARTURES)
 
 
@@ -93,7 +105,7 @@ def test_executor_runs_equal_serial(route, hindcast, barge_transfers, small_pack
     """A thread pool gives the identical Dataset (chunks of 2 departures)."""
     from concurrent.futures import ThreadPoolExecutor
 
-    with ThreadPoolExecutor(2) as pool, pytest.warns(sk.SeakeepWarning):
+    with ThreadPoolExecutor(2) as pool, _no_warning():
         parallel = simulate(route, hindcast, barge_transfers, small_pack, departures=DEPARTURES, executor=pool,
                             chunk_size=2)
     np.testing.assert_array_equal(parallel["criterion_max_utilisation"].values,
@@ -103,7 +115,7 @@ def test_executor_runs_equal_serial(route, hindcast, barge_transfers, small_pack
 
 def test_progress_callback_counts_chunks(route, hindcast, barge_transfers, small_pack):
     calls = []
-    with pytest.warns(sk.SeakeepWarning):
+    with _no_warning():
         simulate(route, hindcast, barge_transfers, small_pack, departures=DEPARTURES, chunk_size=4,
                  progress=lambda step, done, total: calls.append((step, done, total)))
     assert calls == [("voyages", 1, 2), ("voyages", 2, 2)]
@@ -138,19 +150,19 @@ def test_unknown_response_and_speed(route, hindcast, barge_transfers, small_pack
         simulate(slow, hindcast, barge_transfers, small_pack, departures=DEPARTURES)
 
 
-def test_energy_outside_the_transfers_is_reported_once(route, hindcast, barge_transfers, small_pack):
-    """The barge's RAOs end at 1.6 rad/s: the Hs²-weighted share of the wave variance beyond it is warned once
-    (the tables' per-period warnings are folded into it), and not at all with energy_tolerance=1."""
+def test_energy_outside_the_transfers_is_reported_once(route, hindcast, short_transfers, small_pack):
+    """The barge's RAOs cut at 1.6 rad/s (short_transfers): the Hs²-weighted share of the wave variance beyond it
+    is warned once (the tables' per-period warnings are folded into it), and not at all with energy_tolerance=1."""
     import warnings
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        simulate(route, hindcast, barge_transfers, small_pack, departures=DEPARTURES)
+        simulate(route, hindcast, short_transfers, small_pack, departures=DEPARTURES)
     texts = [str(w.message) for w in caught if issubclass(w.category, sk.SeakeepWarning)]
     share = [t for t in texts if "of the wave variance the voyages meet" in t]
     assert len(share) == 1 and not any(t.startswith("the frequency grid") for t in texts)
     assert 0.0 < float(share[0].split(" %")[0]) < 100.0
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        simulate(route, hindcast, barge_transfers, small_pack, departures=DEPARTURES, energy_tolerance=1.0)
+        simulate(route, hindcast, short_transfers, small_pack, departures=DEPARTURES, energy_tolerance=1.0)
     assert not any("voyages meet" in str(w.message) for w in caught)

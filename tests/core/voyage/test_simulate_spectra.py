@@ -80,13 +80,13 @@ def test_ww3_points_match_brute_force(ww3, barge_transfers, small_pack):
     assert np.all(result["worst_hs"].values > 0)
 
 
-def test_energy_outside_the_transfers_is_reported_once(ww3, barge_transfers, small_pack):
-    """The WW3 sample reaches 0.5 Hz (3.1 rad/s), beyond the barge database's 1.6 rad/s: one warning."""
+def test_energy_outside_the_transfers_is_reported_once(ww3, short_transfers, small_pack):
+    """The WW3 sample reaches 0.5 Hz (3.1 rad/s), beyond the barge's transfers cut at 1.6 rad/s: one warning."""
     route = Route([(20.3, 92.4), (19.5, 91.8)], speed_kn=SPEED_KN)
     departures = np.array(["2014-12-01T00", "2014-12-02T00"], dtype="datetime64[s]")
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        simulate(route, ww3, barge_transfers, small_pack, departures=departures)
+        simulate(route, ww3, short_transfers, small_pack, departures=departures)
     outside = [w for w in caught if "outside the transfers' frequency range" in str(w.message)]
     assert len(outside) == 1
 
