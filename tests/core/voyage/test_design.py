@@ -66,7 +66,7 @@ def test_design_responses_against_a_hand_computed_cell(barge_transfers):
     r = 2  # acc_z@jackup
     tp, heading = float(out.design_tp[r]), float(out.design_heading_deg[r])
     with warnings.catch_warnings():
-        warnings.simplefilter("ignore", sk.SeakeepWarning)  # the barge's ω grid ends at 1.6 rad/s
+        warnings.simplefilter("ignore", sk.SeakeepWarning)  # STF forward speed of the zero-speed barge
         sea = sk.SeaState.from_components([(sk.spectrum("jonswap", hs=hs, tp=tp, gamma=3.3), 0.0,
                                             sk.spreading("cos2s", s=10.0))], omega=barge_transfers[r].omega.values)
         stats = sk.short_term(barge_transfers[r], sea, ship_heading=np.mod(-np.deg2rad(heading), 2 * np.pi),

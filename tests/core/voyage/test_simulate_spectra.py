@@ -72,7 +72,7 @@ def test_ww3_points_match_brute_force(ww3, barge_transfers, small_pack):
     route = Route([(20.3, 92.4), (19.5, 91.8)], speed_kn=SPEED_KN, name="between the sites")
     departures = np.arange("2014-12-01T00", "2014-12-04T12", np.timedelta64(9, "h"), dtype="datetime64[s]")
     with warnings.catch_warnings():
-        warnings.simplefilter("ignore", sk.SeakeepWarning)  # the sample's tail beyond the barge's 1.6 rad/s
+        warnings.simplefilter("ignore", sk.SeakeepWarning)  # the WW3 sample's tail beyond 3 rad/s
         result = simulate(route, ww3, barge_transfers, small_pack, departures=departures, chunk_size=3)
         expected = _brute_force(route, ww3, barge_transfers, small_pack, departures)
     np.testing.assert_allclose(result["criterion_max_utilisation"].values, expected, rtol=1e-9)

@@ -109,7 +109,7 @@ def test_voyage_cli_on_a_spectral_record(tmp_path, data_dir):
     text = SPECTRAL.replace("{spectra}", (data_dir / "waves/spectra/wavespectra/ww3file.nc").as_posix())
     path = _write(tmp_path, text)
     with warnings.catch_warnings():
-        warnings.simplefilter("ignore", sk.SeakeepWarning)  # the barge database stops at 1.6 rad/s
+        warnings.simplefilter("ignore", sk.SeakeepWarning)  # STF forward speed of the zero-speed barge
         assert main(["voyage", str(path), "--quiet"]) == 0
     out = tmp_path / "trip-results"
     summary = (out / "summary.md").read_text()
