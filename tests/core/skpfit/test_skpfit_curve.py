@@ -116,10 +116,13 @@ def test_pitch_form_scales_by_wave_number():
 
 
 @settings(max_examples=60, deadline=None)
-@given(omega=st.floats(0.05, 4.0), speed=st.floats(0.0, 12.0), heading_deg=st.floats(0.0, 180.0))
+@given(omega=st.floats(0.05, 4.0), speed=st.one_of(st.just(0.0), st.floats(0.01, 12.0)),
+       heading_deg=st.floats(0.0, 180.0))
 def test_encounter_inversion_roots(omega, speed, heading_deg):
     """Every root of wave_frequencies maps back to the same |ωe| (deep water), the true ω is among them, there is
-    one root outside following seas and one or three in following seas (DESIGN.md §2: up to 3 ω per ωe)."""
+    one root outside following seas and one or three in following seas (DESIGN.md §2: up to 3 ω per ωe).
+    Speeds are 0 or ≥ 0.01 m/s: at a creeping speed (6e-8 m/s) the following-sea roots lie near g/(U cos β)
+    ~ 1e8 rad/s, where ωe = ω − ω²U cos β/g cancels to ~1e-7 relative in floating point (rtol 1e-7)."""
     beta = np.deg2rad(heading_deg)
     we = abs(encounter(omega, beta, speed))
     roots = wave_frequencies(we, beta, speed)
