@@ -36,7 +36,6 @@ def direct_utilisation(model, lat, lon, times, psi, speeds, *, direction_step_de
     East] per leg; ``speeds`` [m/s] among the transfers'. Spread partitions are discretised on an absolute
     direction grid of ``direction_step_deg`` [deg] (finer than the tables' 5° grid about the mean).
     """
-    from ..statistics import response_moments
     from ..waves import SeaState
 
     lat, lon = np.atleast_1d(np.asarray(lat, dtype=float)), np.atleast_1d(np.asarray(lon, dtype=float))
@@ -54,15 +53,25 @@ def direct_utilisation(model, lat, lon, times, psi, speeds, *, direction_step_de
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", SeakeepWarning)
             state = SeaState.from_components(components, omega=omega, direction=direction)
-            m = response_moments(model.transfers, state, ship_heading=float(np.mod(psi[k], 2 * np.pi)),
-                                 speed=np.asarray(speeds, dtype=float), energy_tolerance=1.0)
-        m = m.squeeze([d for d in ("sea_state", "ship_heading") if d in m.dims and m.sizes[d] == 1])
-        u = np.zeros(len(speeds))
-        for crit in model.criteria:
-            mom = {int(o): np.atleast_1d(m.sel(response=crit.response, order=o).values) for o in m["order"].values}
-            u = np.maximum(u, np.asarray(crit.utilisation(mom), dtype=float).reshape(-1))
-        out[k] = u
+        out[k] = utilisation_in(model, state, psi[k], speeds)
     return out
+
+
+def utilisation_in(model, sea, psi: float, speeds) -> np.ndarray:
+    """Utilisation per speed [-], largest over ``model``'s criteria, in one sea state ``sea`` at ship heading
+    ``psi`` [rad, CCW from East] and ``speeds`` [m/s], straight from ``response_moments`` (no tables)."""
+    from ..statistics import response_moments
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", SeakeepWarning)  # the energy outside the transfers is reported once
+        m = response_moments(model.transfers, sea, ship_heading=float(np.mod(psi, 2 * np.pi)),
+                             speed=np.asarray(speeds, dtype=float), energy_tolerance=1.0)
+    m = m.squeeze([d for d in ("sea_state", "ship_heading") if d in m.dims and m.sizes[d] == 1])
+    u = np.zeros(len(speeds))
+    for crit in model.criteria:
+        mom = {int(o): np.atleast_1d(m.sel(response=crit.response, order=o).values) for o in m["order"].values}
+        u = np.maximum(u, np.asarray(crit.utilisation(mom), dtype=float).reshape(-1))
+    return u
 
 
 def recheck_legs(model, lat, lon, times, psi, choice, *, tolerance: float | None = None) -> dict:

@@ -249,23 +249,13 @@ class SpectralEdgeModel(EdgeModelBase):
         """Utilisation (leg, speed) [-] by the direct path: the spectrum at the leg's midpoint interpolated at its
         time (:func:`~seakeep_core.metocean.spectra_along_track`), ``response_moments`` at the leg's heading and
         ``speeds`` [m/s], every criterion; no ψ grid, no table."""
-        from ..statistics import response_moments
+        from ._recheck import utilisation_in
 
         lat, lon = np.atleast_1d(np.asarray(lat, dtype=float)), np.atleast_1d(np.asarray(lon, dtype=float))
         track = self._direct_seas(lat, lon, times)
         out = np.empty((lat.size, len(speeds)))
         for k in range(lat.size):
-            sea = _Sea(track.omega, track.direction, track.variance_at(k)[0])
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", SeakeepWarning)
-                m = response_moments(self.transfers, sea, ship_heading=float(np.mod(psi[k], 2 * np.pi)),
-                                     speed=np.asarray(speeds, dtype=float), energy_tolerance=1.0)
-            m = m.squeeze([d for d in ("sea_state", "ship_heading") if d in m.dims and m.sizes[d] == 1])
-            u = np.zeros(len(speeds))
-            for crit in self.criteria:
-                mom = {int(o): np.atleast_1d(m.sel(response=crit.response, order=o).values) for o in m["order"].values}
-                u = np.maximum(u, np.asarray(crit.utilisation(mom), dtype=float).reshape(-1))
-            out[k] = u
+            out[k] = utilisation_in(self, _Sea(track.omega, track.direction, track.variance_at(k)[0]), psi[k], speeds)
         return out
 
     def imo_closed(self, lat, lon, times, psi) -> np.ndarray:

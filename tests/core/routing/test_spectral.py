@@ -192,12 +192,14 @@ def test_real_ww3_record_short_route(ww3):
 def test_bad_spectral_forecasts(ww3):
     """Clean InputErrors: no efth/dir, a start farther than max_site_distance from every site, a corridor reaching
     beyond the sites (94 nm from the nearest, limit 60 nm), a departure outside the record, a gap in the record;
-    a warning when the record's energy lies beyond the transfers' frequencies (13 % of the WW3 variance)."""
+    a warning when the record's energy lies beyond the transfers' frequencies (the barge's RAOs cut at 1.6 rad/s:
+    13 % of the WW3 variance; the shipped barge database reaches 3 rad/s, beyond the record's 2.6 rad/s)."""
     kw = {"speeds_kn": SPEEDS_KN, "corridor_width_nm": 20.0, "spacing_nm": 2.0, "stencil": 16, "land": False}
     args = (barge_transfers(), pack())
     seg, _ = _segments(ww3, n=4)
+    short = [t.sel(omega=t["omega"] <= 1.6) for t in args[0]]  # the barge's RAOs cut at 1.6 rad/s
     with pytest.warns(sk.SeakeepWarning, match=r"% of the wave variance of the spectral forecast .* outside"):
-        SpectralEdgeModel(seg, ww3, *args, speeds=SPEEDS, epoch=ww3["time"].values[0])  # WW3 to 2.6 rad/s
+        SpectralEdgeModel(seg, ww3, short, args[1], speeds=SPEEDS, epoch=ww3["time"].values[0])  # WW3 to 2.6 rad/s
     with pytest.raises(InputError, match="efth"):
         SpectralEdgeModel(seg, ww3.drop_vars("efth"), *args, speeds=SPEEDS, epoch=ww3["time"].values[0])
     with pytest.raises(InputError, match="'dir'"):
