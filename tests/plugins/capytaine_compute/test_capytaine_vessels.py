@@ -78,10 +78,13 @@ def test_readme_and_hull_file_regenerate_the_database(vessel):
 
 
 def test_band_join_is_within_the_hull_files_tolerance(vessel):
+    """A banded database (the barge) records its band join within the hull file's tolerance; a one-mesh database
+    (the monohull) records none."""
     name, folder, db, _ = vessel
     spec = load_hull_file(folder / "hull.toml")
     if not spec.mesh.bands:
-        pytest.skip(f"{name}: one mesh")
+        assert "source_band_joins" not in db.dataset.attrs
+        return
     joins = db.dataset.attrs["source_band_joins"]
     assert joins.startswith(f"omega {spec.mesh.bands[0].omega_min:.4g} rad/s: A ")
     changes = [float(part.split()[1].rstrip("%")) / 100 for part in joins.split(": ", 1)[1].split(", ")]
