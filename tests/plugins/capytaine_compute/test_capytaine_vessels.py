@@ -80,7 +80,7 @@ def test_readme_and_hull_file_regenerate_the_database(vessel):
 def test_band_join_is_within_the_hull_files_tolerance(vessel):
     """A banded database (the barge) records its band join within the hull file's tolerance; a one-mesh database
     (the monohull) records none."""
-    name, folder, db, _ = vessel
+    _, folder, db, _ = vessel
     spec = load_hull_file(folder / "hull.toml")
     if not spec.mesh.bands:
         assert "source_band_joins" not in db.dataset.attrs
