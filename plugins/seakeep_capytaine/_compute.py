@@ -129,7 +129,14 @@ def _solve(cpt, problems, progress: Callable[[int, int], None] | None, n_jobs: i
         progress(0, len(problems))  # the total is known (and shown) before the first, slowest batch
     for batch in _chunks(problems, n_jobs):
         try:
-            solved = solver.solve_all(batch, **options)
+            with warnings.catch_warnings():
+                # joblib's loky recycles a worker whose memory grew past 300 MB (it holds dense BEM matrices) and
+                # reports it with this generic warning (joblib/joblib#869, loky PR #641); the recycling is
+                # planned and the results are complete (the barge's 1.2 m band raised it 6 times and regenerated
+                # the shipped database to 1e-15). A worker that really dies raises TerminatedWorkerError.
+                warnings.filterwarnings("ignore", message="A worker stopped while some jobs were given",
+                                        category=UserWarning)
+                solved = solver.solve_all(batch, **options)
         except Exception as exc:  # Capytaine's own errors → one clear seakeep error
             raise HydroDBError(f"Capytaine failed: {type(exc).__name__}: {exc}") from exc
         failed = [r for r in solved if type(r).__name__.startswith("Failed")]
