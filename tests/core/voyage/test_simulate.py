@@ -2,19 +2,19 @@
 
 Reference: for every departure and every 3-hour sample, the sea state met (wind sea + swell read
 from the hindcast at the ship's cell and time), built with ``SeaState.from_components`` on the
-transfers' own frequency grid and handed to ``response_moments`` at the ship's heading and speed,
+transfers' own frequency grid and a 2.5° direction grid, and handed to ``response_moments`` at the ship's heading and speed,
 then each criterion's ``utilisation``. The simulation tabulates moments per unit Hs and
-interpolates them (ln Tp, relative heading); tolerance 1 % of the utilisation, the measured
-error being 0.6 % at most (pitch; with 5° heading steps it was 1.7 %: the heading interpolation dominates).
+interpolates them (ln Tp, relative heading); tolerance 1 % of the utilisation, the measured error being
+0.04 % at most since the tables spread seas on 5° (0.6 % before, against a brute force on the same 10° grid).
 """
 
 from __future__ import annotations
 
-import contextlib
 import warnings
 
 import numpy as np
 import pytest
+from voyage_cases import DEPARTURES, no_warning
 
 import seakeep_core as sk
 from seakeep_core.conventions import heading_from_course_deg
@@ -27,16 +27,6 @@ SPEED = 8.0 * sk.conventions.KNOT  # the route speed, as in conftest.py
 
 #: the brute force's spreading grid: 2.5°, converged (the tables' default 5° is within 0.5 % of a 1° grid)
 FINE_DIRECTIONS = np.deg2rad(np.arange(0.0, 360.0, 2.5))
-DEPARTURES = np.arange("2001-01-02", "2001-01-08", np.timedelta64(1, "D"), dtype="datetime64[s]")
-
-
-@contextlib.contextmanager
-def _no_warning():
-    """No SeakeepWarning inside: the barge's database (to 3 rad/s) covers the test hindcast's spectra (the
-    spectral-tail warning these calls gave when the database ended at 1.6 rad/s is gone)."""
-    with warnings.catch_warnings():
-        warnings.simplefilter("error", sk.SeakeepWarning)
-        yield
 
 
 def _brute_force(route, hindcast, transfers, pack, departures):
@@ -67,13 +57,12 @@ def _brute_force(route, hindcast, transfers, pack, departures):
 
 @pytest.fixture(scope="module")
 def result(route, hindcast, barge_transfers, small_pack):
-    with _no_warning():
+    with no_warning():
         return simulate(route, hindcast, barge_transfers, small_pack, departures=DEPARTURES)
 
 
 def test_matches_brute_force_loop(result, route, hindcast, barge_transfers, small_pack):
     """Per departure and criterion, the voyage maximum utilisation equals the brute-force loop within 1 %."""
-    import warnings
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", sk.SeakeepWarning)
@@ -107,7 +96,7 @@ def test_executor_runs_equal_serial(route, hindcast, barge_transfers, small_pack
     """A thread pool gives the identical Dataset (chunks of 2 departures)."""
     from concurrent.futures import ThreadPoolExecutor
 
-    with ThreadPoolExecutor(2) as pool, _no_warning():
+    with ThreadPoolExecutor(2) as pool, no_warning():
         parallel = simulate(route, hindcast, barge_transfers, small_pack, departures=DEPARTURES, executor=pool,
                             chunk_size=2)
     np.testing.assert_array_equal(parallel["criterion_max_utilisation"].values,
@@ -117,7 +106,7 @@ def test_executor_runs_equal_serial(route, hindcast, barge_transfers, small_pack
 
 def test_progress_callback_counts_chunks(route, hindcast, barge_transfers, small_pack):
     calls = []
-    with _no_warning():
+    with no_warning():
         simulate(route, hindcast, barge_transfers, small_pack, departures=DEPARTURES, chunk_size=4,
                  progress=lambda step, done, total: calls.append((step, done, total)))
     assert calls == [("voyages", 1, 2), ("voyages", 2, 2)]
@@ -155,7 +144,6 @@ def test_unknown_response_and_speed(route, hindcast, barge_transfers, small_pack
 def test_energy_outside_the_transfers_is_reported_once(route, hindcast, short_transfers, small_pack):
     """The barge's RAOs cut at 1.6 rad/s (short_transfers): the Hs²-weighted share of the wave variance beyond it
     is warned once (the tables' per-period warnings are folded into it), and not at all with energy_tolerance=1."""
-    import warnings
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")

@@ -7,33 +7,19 @@ exactly the results of separate simulations of each route on its own departures 
 
 from __future__ import annotations
 
-import contextlib
-import warnings
-
 import numpy as np
 import pytest
+from voyage_cases import DEPARTURES, no_warning
 
-import seakeep_core as sk
 from seakeep_core.errors import InputError
 from seakeep_core.voyage import Route, simulate
-
-DEPARTURES = np.arange("2001-01-02", "2001-01-08", np.timedelta64(1, "D"), dtype="datetime64[s]")
-
-
-@contextlib.contextmanager
-def _no_warning():
-    """No SeakeepWarning inside: the barge's database (to 3 rad/s) covers the test hindcast's spectra (the
-    spectral-tail warning these calls gave when the database ended at 1.6 rad/s is gone)."""
-    with warnings.catch_warnings():
-        warnings.simplefilter("error", sk.SeakeepWarning)
-        yield
 
 
 def test_fixed_route_callable_equals_the_route(route, hindcast, barge_transfers, small_pack):
     """A callable returning the same Route → the same utilisations, maxima and success rate (exact)."""
-    with _no_warning():
+    with no_warning():
         plain = simulate(route, hindcast, barge_transfers, small_pack, departures=DEPARTURES)
-    with _no_warning():
+    with no_warning():
         hooked = simulate(lambda dep: route, hindcast, barge_transfers, small_pack, departures=DEPARTURES)
     for name in ("utilisation", "max_utilisation", "criterion_max_utilisation", "statistic", "success"):
         np.testing.assert_array_equal(hooked[name].values, plain[name].values)
@@ -46,11 +32,11 @@ def test_two_routes_by_departure_equal_separate_simulations(route, hindcast, bar
     simulations; legs beyond the direct route's are NaN; the success rate is over all departures."""
     direct = Route([(57.0, 1.0), (51.0, -4.5)], speed_kn=8.0, name="direct")
     plan = lambda dep: route if int((dep - DEPARTURES[0]) / np.timedelta64(1, "D")) % 2 == 0 else direct  # noqa: E731
-    with _no_warning():
+    with no_warning():
         hooked = simulate(plan, hindcast, barge_transfers, small_pack, departures=DEPARTURES)
-    with _no_warning():
+    with no_warning():
         even = simulate(route, hindcast, barge_transfers, small_pack, departures=DEPARTURES[0::2])
-    with _no_warning():
+    with no_warning():
         odd = simulate(direct, hindcast, barge_transfers, small_pack, departures=DEPARTURES[1::2])
     np.testing.assert_array_equal(hooked["departure"].values, DEPARTURES.astype("datetime64[ns]"))
     for name in ("max_utilisation", "criterion_max_utilisation", "success"):
