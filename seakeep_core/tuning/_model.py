@@ -90,12 +90,12 @@ class TuningModel:
         """The database as every solve of this model family needs it, computed once and shared.
 
         At the model's water depth and the loading's draft, headings expanded to 0–2π by symmetry and, for a
-        zero-speed database, the forward-speed corrections at ``speeds`` [m/s] and 0 (``speed_method``) — exactly
+        zero-speed database, the forward-speed corrections at ``speeds`` [m/s] (``speed_method``) — exactly
         what :func:`~seakeep_core.solve_motions` would do on each call, so results are unchanged.
         """
         from ..motions._coefficients import database_at_speeds
 
-        speeds = np.union1d(np.asarray(speeds, dtype=float), [0.0])  # with 0: the refinement probes at rest
+        speeds = np.unique(np.asarray(speeds, dtype=float))
         key = (id(self.hydrodb), self.water_depth, self.loading.draft, tuple(speeds.tolist()),
                self.solve_options.get("speed_method", "stf"))
         hit = self._cache.get(key)
