@@ -2,8 +2,8 @@
 
 Reference: for every departure and every 3-hour sample, the sea state met (wind sea + swell read
 from the hindcast at the ship's cell and time), built with ``SeaState.from_components`` on the
-transfers' own frequency grid and a 2.5° direction grid, and handed to ``response_moments`` at the ship's heading and speed,
-then each criterion's ``utilisation``. The simulation tabulates moments per unit Hs and
+transfers' own frequency grid and a 2.5° direction grid, and handed to ``response_moments`` at the ship's
+heading and speed, then each criterion's ``utilisation``. The simulation tabulates moments per unit Hs and
 interpolates them (ln Tp, relative heading); tolerance 1 % of the utilisation, the measured error being
 0.04 % at most since the tables spread seas on 5° (0.6 % before, against a brute force on the same 10° grid).
 """
